@@ -1,0 +1,5 @@
+import sys
+
+from stvm.cli import main
+
+sys.exit(main())
