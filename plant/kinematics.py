@@ -248,7 +248,7 @@ def lspb_blend_time(delta: float, tf: float, accel: float) -> float:
     dist = abs(delta)
     if dist == 0.0:
         return 0.0
-    if a < 4.0 * dist / (tf * tf):
+    if not a > 0.0 or a < 4.0 * dist / (tf * tf):
         raise ValueError("LSPB blend acceleration too small: need |a| >= 4|Delta|/tf^2")
     return tf / 2.0 - math.sqrt(max(0.0, a * a * tf * tf - 4.0 * a * dist)) / (2.0 * a)
 

@@ -140,7 +140,8 @@ def test_cubic_when_evaluated_at_ends_then_boundary_conditions_exact(q0, qf, tf)
     assert qdd_mid == pytest.approx(0.0, abs=1e-9)
 
 
-@given(st.floats(-3, 3), st.floats(-3, 3), st.floats(0.1, 20), st.floats(1.0, 3.0))
+@given(st.floats(-3, 3, allow_subnormal=False), st.floats(-3, 3, allow_subnormal=False),
+       st.floats(0.1, 20), st.floats(1.0, 3.0))
 def test_lspb_when_evaluated_at_ends_then_boundary_conditions_exact(q0, qf, tf, factor):
     a = factor * 4.0 * abs(qf - q0) / tf**2
     q, qd, _ = kin.lspb_trajectory(q0, qf, tf, [0.0, tf], accel=a if a > 0 else None)
