@@ -131,7 +131,7 @@ class CircuitConfig:
     fcv_deadband_v: float = 2.4  # u0
     fcv_full_v: float = 10.0
     fcv_smin_width: float = 0.2 * BAR
-    fcv_leakage: float = 1e-13  # closed FCV, m^3/(s Pa)
+    fcv_leakage: float = 1e-14  # closed FCV, m^3/(s Pa)
     return_line_area: float = 20e-6  # meter-in only: return filter/line orifice, m^2
     dcv_area: float = 4.0e-6  # A_d per path when fully shifted
     dcv_leakage: float = 2e-13  # G_l, closed-centre leakage per path

@@ -164,8 +164,11 @@ class FlowPlant(PlantBase):
 
     @property
     def flows(self) -> dict[str, float]:
-        """Mean flows (m^3/s) over the last interval integrated."""
-        return dict(self._rates)
+        """Mean flows (m^3/s) over the last interval integrated; joint_i = D_i*qd_i."""
+        out = dict(self._rates)
+        for i in range(3):
+            out[f"joint{i + 1}"] = self._D[i] * self._qd[i]
+        return out
 
     # --- integration ------------------------------------------------------------------------
     def _loads(self) -> tuple[float, float]:
@@ -259,14 +262,14 @@ class FlowPlant(PlantBase):
                 self._p_s = ps_int / seg
                 self._rates = {"pump": v_pump / seg, "relief": (v_pump - vflow - v_leak) / seg,
                                "unloading": 0.0, "actuators": vflow / seg, "fcv": vflow / seg,
-                               "leakage": v_leak / seg}
+                               "leakage": v_leak / seg, "tank": (vflow + v_leak) / seg}
             else:
                 v_pump = (self._q_th - self._c_lp * self._p_unl) * seg
                 vol["pump"] += v_pump
                 vol["unloading"] += v_pump
                 self._p_s = self._p_unl
                 self._rates = {"pump": v_pump / seg, "relief": 0.0, "unloading": v_pump / seg,
-                               "actuators": 0.0, "fcv": 0.0, "leakage": 0.0}
+                               "actuators": 0.0, "fcv": 0.0, "leakage": 0.0, "tank": 0.0}
             self._q_tot = vflow / seg
             for i in range(3):
                 if i in flowing or loads[i] == 0.0:

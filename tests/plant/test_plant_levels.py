@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from plant import PlantConfig, make_plant
-from plant.config import BAR, LPM
+from plant.config import BAR
 from tests.plant.helpers import FCV, J1_CCW, J2_DOWN, J2_UP, J3_DEC, J3_INC, counts, outputs, run
 
-LEVELS = ["flow"]
+LEVELS = ["flow", "hydraulic"]
 CFG = PlantConfig()
 Q0 = np.radians([20.0, 0.0, -90.0])
 
@@ -34,16 +34,33 @@ def make(level, cfg=CFG, seed=0, q0=Q0):
     return p
 
 
-def test_plant_when_raising_and_lowering_meter_out_then_speed_symmetric_and_load_independent(level):
-    p = make(level)
+NO_LEAK = CFG.with_changes(circuit={"dcv_leakage": 0.0, "main_valve_leakage": 0.0,
+                                    "fcv_leakage": 0.0},
+                           joints=[{"cross_leakage": 0.0}] * 3)
+
+
+def raise_then_lower(level, cfg):
+    p = make(level, cfg)
     run(p, [J2_UP], 3.5, 1.5)
     up = p.qdot[1]
     run(p, [J2_DOWN], 3.5, 1.5)
-    down = p.qdot[1]
+    return up, p.qdot[1]
+
+
+def test_plant_when_raising_and_lowering_meter_out_then_speed_symmetric_and_load_independent(level):
+    up, down = raise_then_lower(level, NO_LEAK)
     target = expected_speed(3.5, 1)
-    assert up == pytest.approx(target, rel=0.03)
-    assert -down == pytest.approx(target, rel=0.03)
-    assert abs(up + down) < 0.03 * target
+    assert up == pytest.approx(target, rel=0.01)
+    assert -down == pytest.approx(target, rel=0.01)
+
+
+def test_plant_when_raising_and_lowering_with_default_leakage_then_within_three_percent(level):
+    # Leakage between the chambers, the gallery and the shared return manifold takes up to ~3 %
+    # of the metered flow from the moving joint (less when raising, more when lowering).
+    up, down = raise_then_lower(level, CFG)
+    target = expected_speed(3.5, 1)
+    assert up == pytest.approx(target, rel=0.035)
+    assert -down == pytest.approx(target, rel=0.035)
 
 
 def test_plant_when_flow_command_above_dead_band_then_speed_proportional(level):
@@ -56,17 +73,15 @@ def test_plant_when_flow_command_above_dead_band_then_speed_proportional(level):
 
 
 def test_plant_when_command_below_dead_band_then_no_motion(level):
-    cfg = CFG.with_changes(circuit={"dcv_leakage": 0.0},
-                           joints=[{"cross_leakage": 0.0}] * 3)
-    p = make(level, cfg)
+    p = make(level, NO_LEAK)
+    run(p, [J2_UP], 2.0, 0.6)  # hydraulic: the oil column is compressed first (about 1 deg)
+    q_a = p.q[1]
     run(p, [J2_UP], 2.0, 1.5)
-    assert abs(p.q[1] - Q0[1]) < math.radians(0.01)
+    assert abs(p.q[1] - q_a) < math.radians(0.01)
 
 
 def test_plant_when_all_directional_valves_closed_and_no_leakage_then_no_motion(level):
-    cfg = CFG.with_changes(circuit={"dcv_leakage": 0.0},
-                           joints=[{"cross_leakage": 0.0}] * 3)
-    p = make(level, cfg)
+    p = make(level, NO_LEAK)
     run(p, [], 6.0, 3.0)
     assert np.allclose(p.q, Q0, atol=math.radians(0.01))
 
@@ -92,11 +107,11 @@ def test_plant_when_dead_headed_against_stop_then_pump_flow_goes_over_relief(lev
     assert abs(p.qdot[2]) < 1e-9
     f = p.flows
     c = CFG.circuit
-    assert abs(f["actuators"]) < 0.002 * LPM
+    assert f["joint3"] == 0.0
     p_s = p.pressures["p_s"]
     assert p_s == pytest.approx(c.relief_crack + c.relief_override * f["relief"] / c.relief_q_nom,
                                 abs=0.5 * BAR)
-    assert f["pump"] == pytest.approx(f["relief"] + f["leakage"], rel=0.01)
+    assert f["pump"] == pytest.approx(f["relief"] + f["unloading"] + f["tank"], rel=0.01)
     assert f["relief"] > 0.85 * f["pump"]
 
 
@@ -108,8 +123,11 @@ def test_plant_when_held_against_stop_then_passes_no_fictitious_flow(level):
     v0 = dict(p.volumes)
     run(p, [J2_UP], 4.0, 1.5)
     dv = {k: p.volumes[k] - v0[k] for k in v0}
-    assert abs(dv["actuators"]) < 1e-3 * dv["pump"]
-    assert dv["relief"] + dv["leakage"] == pytest.approx(dv["pump"], rel=0.01)
+    assert p.q[1] == CFG.joints[1].q_max and p.flows["joint2"] == 0.0
+    assert abs(dv["actuators"]) < 0.01 * dv["pump"]  # only the other joints' leakage drift
+    assert dv["relief"] > 0.85 * dv["pump"]
+    assert dv["relief"] + dv["unloading"] + dv["tank"] + dv["storage"] == pytest.approx(
+        dv["pump"], rel=0.005)
 
 
 def test_plant_when_command_reversed_at_stop_then_leaves_within_two_scans(level):
