@@ -23,6 +23,7 @@ of gravity and Coriolis terms are left out.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from plant.config import PlantConfig
@@ -107,6 +108,8 @@ class HydraulicCore:
             q_sg = orifice(self.k_mv * x_mv, p_s - p_g, ptr2, xp) + self.g_mv * (p_s - p_g)
             q_rt = fcv_flow(self.k_f * y, p_r, self.dp_c, self.w_c, ptr2, xp) + self.g_f * p_r
         f = [0.0] * N_STATE
+        # storage coefficients V/beta of the nine nodes, kept for the oil-balance bookkeeping
+        st = [0.0] * 9
         into_g = q_sg
         into_r = -q_rt
         taus = []
@@ -127,16 +130,24 @@ class HydraulicCore:
             v_a = self.V0[i] + d * (q_i - self.lo[i])
             v_b = self.V0[i] + d * (self.hi[i] - q_i)
             sweep = d * qd
-            f[PA[i]] = beta(p_a, xp) / v_a * (q_pa - q_ar - sweep - q_ab)
-            f[PB[i]] = beta(p_b, xp) / v_b * (q_pb - q_br + sweep + q_ab)
+            sa = v_a / beta(p_a, xp)
+            sb = v_b / beta(p_b, xp)
+            st[PA[i]] = sa
+            st[PB[i]] = sb
+            f[PA[i]] = (q_pa - q_ar - sweep - q_ab) / sa
+            f[PB[i]] = (q_pb - q_br + sweep + q_ab) / sb
             into_g = into_g - q_pa - q_pb
             into_r = into_r + q_ar + q_br
             taus.append(self.eta_d[i] * (p_a - p_b) - self.b[i] * qd
                         - self.tc[i] * xp.tanh(qd / self.ws))
             f[Q[i]] = qd * free[i]
-        f[PS] = beta(p_s, xp) / self.vol_s * (q_p - q_rv - q_unl - q_sg)
-        f[PG] = beta(p_g, xp) / self.vol_g * into_g
-        f[PR] = beta(p_r, xp) / self.vol_r * into_r
+        st[PS] = self.vol_s / beta(p_s, xp)
+        st[PG] = self.vol_g / beta(p_g, xp)
+        st[PR] = self.vol_r / beta(p_r, xp)
+        f[PS] = (q_p - q_rv - q_unl - q_sg) / st[PS]
+        f[PG] = into_g / st[PG]
+        f[PR] = into_r / st[PR]
+        self.storage = st
         tau = (taus[0], taus[1], taus[2])
         self.set_accelerations(f, x, tau, free)
         return f, (q_p, q_rv, q_unl, q_rt), tau
@@ -148,9 +159,13 @@ class HydraulicCore:
         f[12], f[13], f[14] = a
         f[9], f[10], f[11] = x[12] * free[0], x[13] * free[1], x[14] * free[2]
 
-    def jacobian(self, J: Any, x: list[Any], v: tuple[Any, ...],
+    def jacobian(self, add: Callable[[int, int, Any], None], x: list[Any], v: tuple[Any, ...],
                  free: tuple[Any, Any, Any]) -> None:
-        """Fill J[..., i, j] (zeroed by the caller) with the approximate d(dx/dt)/dx."""
+        """Accumulate the approximate d(dx/dt)/dx: ``add(i, j, value)`` adds to entry (i, j).
+
+        The callback keeps this code shared: a nested list for one instance (numpy element
+        access is slow on tiny arrays), ``J[:, i, j] += value`` for a batch.
+        """
         xp = self.xp
         ptr2 = self.ptr2
         beta = self.oil.beta
@@ -160,22 +175,24 @@ class HydraulicCore:
         cc = [beta(x[k], xp) / vols[k] for k in range(9)]
 
         def link(a: int, b: int, g: Any) -> None:
-            J[..., a, a] -= cc[a] * g
-            J[..., a, b] += cc[a] * g
-            J[..., b, a] += cc[b] * g
-            J[..., b, b] -= cc[b] * g
+            ga = cc[a] * g
+            gb = cc[b] * g
+            add(a, a, -ga)
+            add(a, b, ga)
+            add(b, a, gb)
+            add(b, b, -gb)
 
         g_s = (self.c_lp + relief_slope(p_s, *self.rv, xp=xp)
                + orifice_slope(self.k_mv * (1.0 - x_mv), p_s, ptr2, xp) + self.g_mv)
-        J[..., PS, PS] -= cc[PS] * g_s
+        add(PS, PS, -cc[PS] * g_s)
         if self.meter_in:
             link(PS, PG, fcv_slope(self.k_f * y * x_mv, p_s - p_g, self.dp_c, self.w_c, ptr2, xp)
                  + self.g_mv)
-            J[..., PR, PR] -= cc[PR] * orifice_slope(self.k_ret, p_r, ptr2, xp)
+            add(PR, PR, -cc[PR] * orifice_slope(self.k_ret, p_r, ptr2, xp))
         else:
             link(PS, PG, orifice_slope(self.k_mv * x_mv, p_s - p_g, ptr2, xp) + self.g_mv)
-            J[..., PR, PR] -= cc[PR] * (fcv_slope(self.k_f * y, p_r, self.dp_c, self.w_c, ptr2,
-                                                  xp) + self.g_f)
+            add(PR, PR, -cc[PR] * (fcv_slope(self.k_f * y, p_r, self.dp_c, self.w_c, ptr2, xp)
+                                   + self.g_f))
         g_l, k_d = self.g_l, self.k_d
         for i in range(3):
             a, b = PA[i], PB[i]
@@ -188,9 +205,9 @@ class HydraulicCore:
             link(PG, b, orifice_slope(kn, p_g - p_b, ptr2, xp) + g_l)
             link(a, PR, orifice_slope(kn, p_a - p_r, ptr2, xp) + g_l)
             link(a, b, self.c_il[i])
-            J[..., a, QD[i]] -= cc[a] * self.D[i] * free[i]
-            J[..., b, QD[i]] += cc[b] * self.D[i] * free[i]
-            J[..., Q[i], QD[i]] += free[i]
+            add(a, QD[i], -cc[a] * self.D[i] * free[i])
+            add(b, QD[i], cc[b] * self.D[i] * free[i])
+            add(Q[i], QD[i], free[i])
         # torque and friction slopes through the (masked) inverse mass matrix
         p = self.arm
         q2, q3 = x[10], x[11]
@@ -218,9 +235,9 @@ class HydraulicCore:
                 m = inv[r][k]
                 if isinstance(m, float) and m == 0.0:
                     continue
-                J[..., QD[r], PA[k]] += m * self.eta_d[k]
-                J[..., QD[r], PB[k]] -= m * self.eta_d[k]
-                J[..., QD[r], QD[k]] -= m * slopes[k]
+                add(QD[r], PA[k], m * self.eta_d[k])
+                add(QD[r], PB[k], -m * self.eta_d[k])
+                add(QD[r], QD[k], -m * slopes[k])
 
 
 def hold_pressures(core: HydraulicCore, q: list[float], base: float) -> list[float]:

@@ -138,10 +138,14 @@ class HydraulicPlant(PlantBase):
             core.set_accelerations(f, x, tau, self._free)
 
     def _inverse(self, x: list[float], v: list[float], h: float) -> np.ndarray:
-        J = np.zeros((N_STATE, N_STATE))
-        self.core.jacobian(J, x, tuple(v), self._free)
+        rows = [[0.0] * N_STATE for _ in range(N_STATE)]
+
+        def add(i: int, j: int, value: float) -> None:
+            rows[i][j] += value
+
+        self.core.jacobian(add, x, tuple(v), self._free)
         self.jacobians += 1
-        return np.linalg.inv(np.eye(N_STATE) - h * J)
+        return np.linalg.inv(np.eye(N_STATE) - h * np.array(rows))
 
     def _substep(self, h_ns: int) -> None:
         lines = self._lines
@@ -157,6 +161,7 @@ class HydraulicPlant(PlantBase):
         x = self.x
         core = self.core
         f, flows, tau = core.rhs(x, v, (1.0, 1.0, 1.0))
+        storage = core.storage
         self._locks(x, f, tau)
         refresh = (self._inv is None or h_ns != self._h_ns or self._inv_age >= self._jac_every
                    or self._free != self._inv_free
@@ -172,7 +177,7 @@ class HydraulicPlant(PlantBase):
         if new is None:
             self.fallbacks += 1
             new = self._half_steps(x, v, h)
-        self._account(x, new, flows, h)
+        self._account(x, new, flows, h, storage)
         self.x = new
         self._last_flows = flows
         self.substeps += 1
@@ -227,7 +232,7 @@ class HydraulicPlant(PlantBase):
         return cur
 
     def _account(self, x: list[float], new: list[float], flows: tuple[float, ...],
-                 h: float) -> None:
+                 h: float, storage: list[float]) -> None:
         q_p, q_rv, q_unl, q_rt = flows
         vol = self.volumes
         vol["pump"] += q_p * h
@@ -235,9 +240,7 @@ class HydraulicPlant(PlantBase):
         vol["unloading"] += q_unl * h
         vol["tank"] += q_rt * h
         core = self.core
-        beta = core.oil.beta
-        vols = core.volumes((x[9], x[10], x[11]))
-        vol["storage"] += sum(vols[k] / beta(x[k]) * (new[k] - x[k]) for k in range(9))
+        vol["storage"] += sum(storage[k] * (new[k] - x[k]) for k in range(9))
         vol["actuators"] += sum(abs(core.D[i] * (new[9 + i] - x[9 + i])) for i in range(3))
         vol["leakage"] = vol["pump"] - vol["relief"] - vol["unloading"] - vol["actuators"]
 

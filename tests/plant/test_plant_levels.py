@@ -190,3 +190,25 @@ def test_plant_when_seed_changes_then_only_sensor_readings_change(level):
     b = command_sequence(make(level, seed=2))
     assert [x[0] for x in a] == [x[0] for x in b]
     assert [x[1] for x in a] != [x[1] for x in b]
+
+
+AGREE_SEQ = [([], 0.0, 0.6, False), ([J1_CCW], 4.0, 1.5, True), ([], 0.0, 0.3, True),
+             ([J2_UP], 3.5, 1.2, True), ([], 0.0, 0.3, False), ([J3_INC], 3.2, 1.5, True),
+             ([J2_DOWN], 5.0, 0.9, True), ([], 0.0, 0.9, False)]
+
+
+def test_levels_when_same_command_sequence_then_final_angles_agree():
+    finals = {}
+    speeds = {}
+    for level in LEVELS:
+        p = make(level, q0=np.radians([20.0, 0.0, -120.0]))
+        for coils, volts, secs, main in AGREE_SEQ:
+            run(p, coils, volts, secs, main=main)
+            if coils == [J1_CCW]:
+                speeds[level] = p.qdot[0]
+        finals[level] = p.q
+    # Steady speeds agree closely; the remaining difference is the hydraulic level's oil
+    # compliance: a move that starts with a depressurised return side sweeps 1-2 deg extra while
+    # the B chamber and the return manifold pressurise (docs/plant.md, "Agreement of the levels").
+    assert speeds["hydraulic"] == pytest.approx(speeds["flow"], rel=0.02)
+    assert np.allclose(finals["hydraulic"], finals["flow"], atol=math.radians(5.0))
