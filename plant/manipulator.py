@@ -34,9 +34,9 @@ def make_batch(level: str, n: int, config: PlantConfig | None = None,
     if len(seeds) != n:
         raise ValueError("need one seed per instance")
     if level == "flow":
-        from plant.flow_batch import FlowBatch
+        from plant.batch import FlowBatch
         return FlowBatch(config, seeds)
     if level == "hydraulic":
-        from plant.hydraulic_model import HydraulicBatch
+        from plant.batch import HydraulicBatch
         return HydraulicBatch(config, seeds)
     raise ValueError(f"unknown plant level {level!r}; expected one of {LEVELS}")
