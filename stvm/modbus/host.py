@@ -1,0 +1,236 @@
+"""The scan host: the one thread that owns a PLC's memory image while Modbus clients use it.
+
+Why a host: Modbus requests arrive on the server's event loop while the PLC scans on a clock.
+If both touched the :class:`~stvm.runtime.memory.MemoryImage`, a float written by one FC16 could
+be torn by a scan, and a read could mix two scans. So only the host thread touches the image:
+
+- writes are queued (:meth:`ScanHost.submit`) and applied between scans, one request per
+  ``apply_writes`` call, so every register of one request lands in the same scan;
+- after every scan (and after applying writes) the host publishes an immutable
+  :class:`~stvm.runtime.memory.MemorySnapshot`; reads see one scan's image, never a mix;
+- the host also writes the status block (state, scan counter, scan times, overruns, fault).
+
+When the PLC is waiting for its next period, a queued write wakes the host, which applies it at
+once (it is still between scans), so a write's reply does not wait a whole 150 ms period.
+
+The host runs whatever :class:`ScanTarget` it is given: the real ``stvm.runtime.plc.Plc`` wrapped
+with a plant (``stvm.cli.serve``), or a plain Python scan function over a real MemoryImage
+(:class:`FunctionTarget`, used by tests and the benchmark).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections import deque
+from collections.abc import Callable, Sequence
+from concurrent.futures import Future
+from typing import Any, Protocol
+
+from stvm.modbus.register_map import STATE_FAULT, STATE_RUN, STATE_STOP, StatusBlock
+from stvm.runtime.memory import MemoryImage, MemorySnapshot, StoreWrite
+
+
+class ScanTarget(Protocol):
+    """What the host drives: a memory image and one scan at a time."""
+
+    memory: MemoryImage
+
+    def scan(self) -> None:
+        """Run one scan (latch inputs, run the tasks, publish outputs). Raise to fault."""
+
+
+class FunctionTarget:
+    """A scan target made of a Python function ``fn(memory)``: a real scan over the real
+    memory image, written in Python instead of ST (tests, benchmarks)."""
+
+    def __init__(self, fn: Callable[[MemoryImage], None],
+                 memory: MemoryImage | None = None) -> None:
+        self.memory = memory or MemoryImage("twido")
+        self._fn = fn
+
+    def scan(self) -> None:
+        self._fn(self.memory)
+
+
+class ScanHost:
+    """Owns ``target.memory``; runs scans paced at ``period_s``; applies queued writes.
+
+    ``start()`` launches the host thread (RUN), ``stop_plc()``/``run_plc()`` switch the PLC
+    between STOP and RUN while the thread keeps applying writes, ``close()`` ends the thread.
+    ``step(n)`` runs n scans synchronously (only while the thread is not started), so tests can
+    drive the same host deterministically.
+    """
+
+    def __init__(self, target: ScanTarget, period_s: float = 0.15,
+                 status: StatusBlock | None = None) -> None:
+        if period_s <= 0:
+            raise ValueError("period_s must be positive")
+        self.target = target
+        self.memory = target.memory
+        self.period_s = period_s
+        self.status = status or StatusBlock(len(self.memory.words) - StatusBlock.SIZE)
+        self.state = STATE_STOP
+        self.scan_count = 0
+        self.last_scan_us = 0
+        self.max_scan_us = 0
+        self.overruns = 0
+        self.fault: Any = None  # a stvm.runtime.faults.Fault, or an exception when not a PlcFault
+        self._pending: deque[tuple[Sequence[StoreWrite], Future[None]]] = deque()
+        self._cond = threading.Condition()
+        self._thread: threading.Thread | None = None
+        self._closing = False
+        self._want_run = True
+        self._write_status()
+        self._snapshot = self.memory.snapshot(0)
+
+    # --- what the server uses --------------------------------------------------------------
+    @property
+    def snapshot(self) -> MemorySnapshot:
+        """The image published after the last scan or write (replaced, never mutated)."""
+        return self._snapshot
+
+    def submit(self, writes: Sequence[StoreWrite]) -> Future[None]:
+        """Queue the writes of one request; the future completes once they are applied (or
+        fails with the MemoryAccessError that refused them, leaving the image untouched)."""
+        fut: Future[None] = Future()
+        with self._cond:
+            self._pending.append((writes, fut))
+            self._cond.notify()
+        if self._thread is None:  # not started: apply now, on the caller's thread
+            self._drain()
+        return fut
+
+    # --- lifecycle -------------------------------------------------------------------------
+    def start(self, run: bool = True) -> None:
+        if self._thread is not None:
+            raise RuntimeError("scan host already started")
+        self._want_run = run
+        self.state = STATE_RUN if run else STATE_STOP
+        self._thread = threading.Thread(target=self._loop, name="stvm-scan-host", daemon=True)
+        self._thread.start()
+
+    def close(self, timeout: float = 5.0) -> None:
+        with self._cond:
+            self._closing = True
+            self._cond.notify()
+        if self._thread is not None:
+            self._thread.join(timeout)
+            self._thread = None
+        self._drain()
+
+    def run_plc(self) -> None:
+        """STOP -> RUN (a FAULT is cleared by a run command, as a PLC's "Run" after a halt)."""
+        with self._cond:
+            self._want_run = True
+            self.fault = None if self.state == STATE_FAULT else self.fault
+            self.state = STATE_RUN
+            self._cond.notify()
+
+    def stop_plc(self) -> None:
+        with self._cond:
+            self._want_run = False
+            if self.state == STATE_RUN:
+                self.state = STATE_STOP
+            self._cond.notify()
+
+    def __enter__(self) -> ScanHost:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- scanning --------------------------------------------------------------------------
+    def step(self, n: int = 1) -> None:
+        """Run ``n`` scans now (writes queued before each scan are applied first)."""
+        if self._thread is not None:
+            raise RuntimeError("step() drives a host whose thread is not started")
+        for _ in range(n):
+            self._drain()
+            self._scan_once()
+
+    def _scan_once(self) -> None:
+        t0 = time.perf_counter_ns()
+        try:
+            self.target.scan()
+        except Exception as exc:  # noqa: BLE001 - a fault stops the PLC, never the server
+            self.fault = getattr(exc, "fault", exc)
+            self.state = STATE_FAULT
+            self.memory.clear_outputs()
+        us = (time.perf_counter_ns() - t0) // 1000
+        self.scan_count += 1
+        self.last_scan_us = us
+        self.max_scan_us = max(self.max_scan_us, us)
+        self._publish()
+
+    def _loop(self) -> None:
+        next_tick = time.monotonic()
+        while True:
+            with self._cond:
+                while not self._closing and not self._pending:
+                    wait = next_tick - time.monotonic()
+                    if self.state == STATE_RUN and wait <= 0:
+                        break
+                    self._cond.wait(None if self.state != STATE_RUN else wait)
+                if self._closing:
+                    return
+            self._drain()
+            now = time.monotonic()
+            if self.state == STATE_RUN and now >= next_tick:
+                self._scan_once()
+                next_tick += self.period_s
+                if time.monotonic() > next_tick:  # the scan (or the host) overran its period
+                    self.overruns += 1
+                    next_tick = time.monotonic() + self.period_s
+                    self._publish()
+            elif self.state != STATE_RUN:
+                next_tick = time.monotonic()
+
+    def _drain(self) -> None:
+        """Apply every queued request, each whole, then publish once."""
+        done: list[tuple[Future[None], BaseException | None]] = []
+        while True:
+            with self._cond:
+                if not self._pending:
+                    break
+                writes, fut = self._pending.popleft()
+            try:
+                self.memory.apply_writes(writes)
+                done.append((fut, None))
+            except Exception as exc:  # noqa: BLE001 - reported to the requester
+                done.append((fut, exc))
+        if done:
+            self._publish()
+            for fut, exc in done:
+                if exc is None:
+                    fut.set_result(None)
+                else:
+                    fut.set_exception(exc)
+
+    def _publish(self) -> None:
+        self._write_status()
+        self._snapshot = self.memory.snapshot(self.scan_count)
+
+    def _write_status(self) -> None:
+        w, s = self.memory.words, self.status
+        b = s.base
+
+        def u32(k: int, v: int) -> None:
+            v &= 0xFFFFFFFF
+            w[b + k], w[b + k + 1] = v & 0xFFFF, v >> 16
+
+        w[b + s.STATE] = self.state
+        u32(s.SCAN_COUNT, self.scan_count)
+        u32(s.LAST_SCAN_US, self.last_scan_us)
+        u32(s.MAX_SCAN_US, self.max_scan_us)
+        u32(s.OVERRUNS, self.overruns)
+        f = self.fault
+        code = getattr(f, "code", "")
+        digits = "".join(ch for ch in str(code) if ch.isdigit())
+        w[b + s.FAULT_CODE] = int(digits) & 0xFFFF if digits else (9999 if f else 0)
+        w[b + s.FAULT_LINE] = int(getattr(f, "line", 0)) & 0xFFFF
+        w[b + s.FAULT_COLUMN] = int(getattr(f, "column", 0)) & 0xFFFF
+        pou = str(getattr(f, "pou", "") if f is not None else "").encode("ascii", "replace")
+        pou = pou[: 2 * s.POU_REGISTERS].ljust(2 * s.POU_REGISTERS, b"\0")
+        for i in range(s.POU_REGISTERS):
+            w[b + s.FAULT_POU + i] = int.from_bytes(pou[2 * i:2 * i + 2], "big")
