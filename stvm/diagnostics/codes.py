@@ -72,12 +72,123 @@ SYNTAX_ENCODING: Final = _code(
     "S0009", "source-encoding", "The file is not UTF-8 and was read as Latin-1", "warning")
 SYNTAX_EMPTY_FILE: Final = _code(
     "S0010", "empty-file", "The file holds no declarations", "warning")
+SYNTAX_TOO_MANY_ERRORS: Final = _code(
+    "S0011", "too-many-errors", "So many syntax errors that checking the file stopped", "note")
 
 # --- S2xxx: declarations and types (semantics) ---------------------------------------------
+DUPLICATE_DECLARATION: Final = _code(
+    "S2001", "duplicate-declaration", "A name is declared twice in the same scope")
+SHADOWED_NAME: Final = _code(
+    "S2002", "shadowed-name", "A local name hides a global, type or POU of the same name",
+    "warning")
+UNKNOWN_TYPE: Final = _code("S2003", "unknown-type", "A type name is not declared")
+TYPE_MISMATCH: Final = _code(
+    "S2004", "type-mismatch", "A value's type does not convert implicitly to the type expected")
+INVALID_OPERAND: Final = _code(
+    "S2005", "invalid-operand", "An operator is applied to operands of types it does not accept")
+NOT_CONSTANT: Final = _code(
+    "S2006", "not-constant", "A constant expression is required (bound, label, length, initial)")
+CONSTANT_OUT_OF_RANGE: Final = _code(
+    "S2007", "constant-out-of-range", "A constant does not fit the type it is given")
+INVALID_BOUNDS: Final = _code(
+    "S2008", "invalid-bounds", "An array dimension or subrange has its low bound above its high")
+LOCATION_TYPE_MISMATCH: Final = _code(
+    "S2009", "location-type-mismatch", "The declared type does not fit the located address size")
+INVALID_ADDRESS: Final = _code(
+    "S2010", "invalid-address", "A located address is not valid in the active memory profile")
+RECURSIVE_TYPE: Final = _code(
+    "S2011", "recursive-type", "A type is defined in terms of itself")
+INVALID_INITIALIZER: Final = _code(
+    "S2012", "invalid-initializer", "An initialiser does not match the shape of its type")
+AMBIGUOUS_ENUM_VALUE: Final = _code(
+    "S2013", "ambiguous-enum-value", "An unqualified enumeration value belongs to several types")
 
 # --- S4xxx: semantics ------------------------------------------------------------------------
+UNDECLARED_NAME: Final = _code("S4001", "undeclared-name", "A name is used but never declared")
+UNUSED_VARIABLE: Final = _code(
+    "S4002", "unused-variable", "A local variable is declared but never used", "warning")
+ASSIGN_TO_CONSTANT: Final = _code(
+    "S4003", "assign-to-constant", "A CONSTANT variable is assigned")
+ASSIGN_TO_FB_INPUT: Final = _code(
+    "S4004", "assign-to-fb-input", "An FB instance's input is assigned from outside the FB")
+ASSIGN_TO_FB_OUTPUT: Final = _code(
+    "S4005", "assign-to-fb-output", "An FB instance's output is assigned from outside the FB")
+ASSIGN_TO_LOOP_VARIABLE: Final = _code(
+    "S4006", "assign-to-loop-variable", "A FOR loop's control variable is assigned in the loop")
+MISSING_PARAMETER: Final = _code(
+    "S4007", "missing-parameter", "A call leaves out a parameter it must give")
+UNKNOWN_PARAMETER: Final = _code(
+    "S4008", "unknown-parameter", "A call names a parameter the callee does not have")
+DUPLICATE_PARAMETER: Final = _code(
+    "S4009", "duplicate-parameter", "A call gives the same parameter twice")
+IN_OUT_NOT_VARIABLE: Final = _code(
+    "S4010", "in-out-not-variable", "A VAR_IN_OUT parameter is bound to something not a variable")
+FB_CALLED_AS_FUNCTION: Final = _code(
+    "S4011", "fb-called-as-function",
+    "A function block is called like a function (in an expression, or by its type name)")
+FUNCTION_USED_AS_FB: Final = _code(
+    "S4012", "function-used-as-fb",
+    "A FUNCTION is used like a function block (as an instance type, or with members)")
+CASE_LABEL_TYPE: Final = _code(
+    "S4013", "case-label-type", "A CASE label's type does not match the selector")
+CASE_LABEL_OVERLAP: Final = _code(
+    "S4014", "case-label-overlap", "CASE labels repeat or overlap")
+FOR_NOT_INTEGER: Final = _code(
+    "S4015", "for-not-integer", "A FOR loop variable or bound is not an integer")
+JUMP_OUTSIDE_LOOP: Final = _code(
+    "S4016", "jump-outside-loop", "EXIT or CONTINUE outside a loop")
+RESULT_NOT_ASSIGNED: Final = _code(
+    "S4017", "result-not-assigned", "A FUNCTION never assigns its result", "warning")
+UNKNOWN_FUNCTION: Final = _code(
+    "S4018", "unknown-function", "A called function or FB type is not declared")
+NO_SUCH_MEMBER: Final = _code(
+    "S4019", "no-such-member", "A member (field, FB parameter, step flag) does not exist")
+NOT_ASSIGNABLE: Final = _code(
+    "S4020", "not-assignable", "The left side of an assignment is not a variable")
+READ_ONLY_LOCATION: Final = _code(
+    "S4021", "read-only-location", "A %K constant (or an input %I) is written")
+SFC_UNKNOWN_STEP: Final = _code(
+    "S4022", "sfc-unknown-step", "A transition names a step that does not exist")
+SFC_INITIAL_STEP: Final = _code(
+    "S4023", "sfc-initial-step", "A chart does not have exactly one INITIAL_STEP")
+SFC_UNDEFINED_ACTION: Final = _code(
+    "S4024", "sfc-undefined-action", "A step uses an action that is never defined")
+SFC_UNREACHABLE_STEP: Final = _code(
+    "S4025", "sfc-unreachable-step", "A step cannot be reached from the initial step", "warning")
+CONDITION_NOT_BOOL: Final = _code(
+    "S4026", "condition-not-bool", "A condition (IF, WHILE, REPEAT, transition) is not BOOL")
+INVALID_INDEX: Final = _code(
+    "S4027", "invalid-index", "An index is applied to a non-array, has the wrong count or type,"
+    " or a constant index is out of bounds")
+POSITIONAL_AFTER_NAMED: Final = _code(
+    "S4028", "positional-after-named", "A call mixes positional arguments after named ones")
+UNKNOWN_TASK: Final = _code(
+    "S4029", "unknown-task", "A program instance names a task or program type not declared")
+EXTERNAL_MISMATCH: Final = _code(
+    "S4030", "external-mismatch", "A VAR_EXTERNAL has no global of that name and type")
+NOT_A_VALUE: Final = _code(
+    "S4031", "not-a-value", "A name that is not a value (POU, type, action) is used as one")
 
 # --- S5xxx: portability (--strict) -------------------------------------------------------------
+PORT_LOCATED_MIXED: Final = _code(
+    "S5001", "located-mixed-block", "Located and unlocated variables share one VAR block")
+PORT_LOCATED_IN_FB: Final = _code(
+    "S5002", "located-in-fb", "A located variable is declared inside a FUNCTION_BLOCK")
+PORT_IMPLICIT_WIDENING: Final = _code(
+    "S5003", "implicit-widening", "A value is widened implicitly (matiec wants a conversion)")
+PORT_BITSTRING_ARITHMETIC: Final = _code(
+    "S5004", "bitstring-arithmetic", "Arithmetic on a bit string (WORD, BYTE...)")
+PORT_ATAN2: Final = _code("S5005", "atan2", "ATAN2 is not a standard function of edition 2")
+PORT_BIT_ACCESS: Final = _code("S5006", "bit-access", "Bit access `w.3` on a bit string")
+PORT_TWIDO_ADDRESS: Final = _code(
+    "S5007", "twido-address", "A located address uses a Twido spelling instead of IEC")
+PORT_NAMED_LIKE_POU: Final = _code(
+    "S5008", "variable-named-like-pou", "A variable has the name of a POU")
+PORT_TOP_LEVEL_GLOBAL: Final = _code(
+    "S5009", "top-level-global", "VAR_GLOBAL outside a CONFIGURATION")
+PORT_EDITION3_FEATURE: Final = _code(
+    "S5010", "edition-3-feature",
+    "A feature of edition 3 that matiec lacks (REF_TO, CONTINUE, AND_THEN, LTIME...)")
 
 # --- S6xxx: files, configuration, command line -------------------------------------------------
 FILE_NOT_FOUND: Final = _code("S6001", "file-not-found", "A source path does not exist")
@@ -90,3 +201,20 @@ INTERNAL_ERROR: Final = _code(
     "S9001", "internal-error", "stvm itself failed; please report this with the input")
 
 # --- F1xxx: runtime faults ---------------------------------------------------------------------
+FAULT_DIVISION_BY_ZERO: Final = _code(
+    "F1001", "division-by-zero", "An integer or real division (or MOD) by zero")
+FAULT_INDEX_RANGE: Final = _code(
+    "F1002", "index-out-of-range", "An array index is outside the array's bounds")
+FAULT_SUBRANGE: Final = _code(
+    "F1003", "subrange-violation", "A value stored into a subrange variable is outside its range")
+FAULT_NULL_REFERENCE: Final = _code(
+    "F1004", "null-reference", "A NULL reference (REF_TO) is dereferenced")
+FAULT_RANGE: Final = _code(
+    "F1005", "argument-out-of-range",
+    "A standard function got an argument outside what it accepts (MUX selector, BCD digit)")
+FAULT_FOR_STEP: Final = _code(
+    "F1006", "for-step-zero", "A FOR loop's BY value is zero, so the loop would never end")
+FAULT_WATCHDOG: Final = _code(
+    "F1007", "watchdog", "A scan took longer than the watchdog time")
+FAULT_INTERNAL: Final = _code(
+    "F1099", "internal-runtime-error", "Generated code failed in a way stvm did not foresee")

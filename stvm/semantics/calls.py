@@ -1,0 +1,368 @@
+"""Calls: user functions, standard functions (generic and extensible), FB invocations.
+
+Binding follows IEC 61131-3: positional arguments fill the inputs (then in-outs) in
+declaration order and may not follow named ones; ``name := value`` names an input or in-out,
+``name => target`` an output. A VAR_IN_OUT argument must be a variable of exactly the
+parameter's type. Generic parameters sharing a family take one concrete type: the common type
+of their arguments (literals adopt it), which must belong to the family.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from stvm.diagnostics import codes
+from stvm.semantics import constants as c
+from stvm.semantics import stdlib
+from stvm.semantics import types as t
+from stvm.semantics.model import (
+    CallInfo,
+    Param,
+    PouInfo,
+    Signature,
+    StdFunction,
+    VarSymbol,
+)
+from stvm.syntax import nodes as n
+
+if TYPE_CHECKING:
+    from stvm.semantics.exprs import Scope
+    from stvm.semantics.resolve import Resolver
+
+_DEFAULT_FOR_FAMILY = {"ANY_BIT": t.DWORD, "ANY_REAL": t.LREAL, "ANY_STRING": t.STRING,
+                       "ANY_DURATION": t.TIME, "ANY_DATE": t.DT}
+
+
+class CallMixin:
+    """Call binding for :class:`~stvm.semantics.resolve.Resolver`."""
+
+    def std_lookup(self, name: str) -> StdFunction | None:
+        return stdlib.lookup(name)
+
+    def std_fb_names(self) -> list[str]:
+        return list(stdlib.FUNCTION_BLOCKS)
+
+    # ------------------------------------------------------------------ entry points
+    def call_expr(self: Resolver, e: n.Call, sc: Scope) -> t.Type:
+        key = e.callee.upper()
+        pou = self.tables.pous.get(key)
+        sym = sc.lookup(e.callee)
+        if pou is not None and pou.kind == "FUNCTION" and not isinstance(sym, VarSymbol):
+            info = self.bind_user(e, e.args, pou, sc, None)
+            self.prog.call[id(e)] = info
+            if pou.return_type is None:
+                self.report(codes.TYPE_MISMATCH, e.span,
+                            f"function {pou.name} returns no value")
+                return t.ERROR
+            return pou.return_type
+        if isinstance(sym, VarSymbol) and isinstance(t.base_of(self.var_type(sym)), t.FbT) or (
+                pou is not None and pou.kind == "FUNCTION_BLOCK"):
+            return self._not_a_function(e, sc, "function block")
+        if pou is not None:  # a PROGRAM
+            return self._not_a_function(e, sc, "program")
+        std = self.std_lookup(key)
+        if std is not None and std.kind == "FUNCTION_BLOCK":
+            return self._not_a_function(e, sc, "function block")
+        if std is not None:
+            typ = self.bind_std(e, e.args, std, sc)
+            return typ
+        if key == "REF" and len(e.args) == 1 and isinstance(e.args[0], n.PositionalArg):
+            arg = e.args[0].value
+            typ = self.value(arg, sc)
+            if not self.is_variable(arg, sc):
+                self.report(codes.IN_OUT_NOT_VARIABLE, arg.span, "REF needs a variable")
+            return t.ERROR if isinstance(typ, t.ErrorT) else t.RefT(typ)
+        self._unknown_callee(e.callee, e.span, sc)
+        self._visit_args(e.args, sc)
+        return t.ERROR
+
+    def call_stmt(self: Resolver, s: n.CallStmt, sc: Scope) -> None:
+        target = s.target
+        if isinstance(target, n.Name):
+            sym = sc.lookup(target.name)
+            key = target.name.upper()
+            if not isinstance(sym, VarSymbol):
+                pou = self.tables.pous.get(key)
+                std = self.std_lookup(key)
+                if pou is not None and pou.kind == "FUNCTION":
+                    self.prog.call[id(s)] = self.bind_user(s, s.args, pou, sc, None)
+                    return
+                if std is not None and std.kind == "FUNCTION":
+                    self.bind_std(s, s.args, std, sc)
+                    return
+                if (pou is not None and pou.kind == "FUNCTION_BLOCK") or std is not None:
+                    self.report(codes.FB_CALLED_AS_FUNCTION, target.span,
+                                f"'{target.name}' is a function block type, not an instance",
+                                hint=f"declare an instance (inst : {target.name};) and call"
+                                " the instance")
+                    self._visit_args(s.args, sc)
+                    return
+                if sym is None and pou is None:
+                    self._unknown_callee(target.name, target.span, sc)
+                    self._visit_args(s.args, sc)
+                    return
+        typ = t.base_of(self.value(target, sc))
+        if isinstance(typ, t.ErrorT):
+            self._visit_args(s.args, sc)
+            return
+        if not isinstance(typ, t.FbT):
+            self.report(codes.UNKNOWN_FUNCTION, target.span,
+                        f"a value of type {typ} cannot be called: it is not a function block"
+                        " instance")
+            self._visit_args(s.args, sc)
+            return
+        pou = self.tables.pous.get(typ.name)
+        if pou is not None:
+            self.prog.call[id(s)] = self.bind_user(s, s.args, pou, sc, target)
+        else:
+            std = self.std_lookup(typ.name)
+            if std is not None:
+                self.bind_std(s, s.args, std, sc, instance=target)
+
+    # ------------------------------------------------------------------ helpers
+    def _not_a_function(self: Resolver, e: n.Call, sc: Scope, what: str) -> t.Type:
+        self.report(codes.FB_CALLED_AS_FUNCTION, e.span,
+                    f"'{e.callee}' is a {what}: it cannot be called in an expression",
+                    hint="call the instance as a statement, then read its outputs"
+                    " (inst(...); x := inst.Q;)" if what == "function block" else None)
+        self._visit_args(e.args, sc)
+        return t.ERROR
+
+    def _unknown_callee(self: Resolver, name: str, span: Any, sc: Scope) -> None:
+        from stvm.semantics.resolve import did_you_mean
+        pool = [p.name for p in self.tables.pous.values()] + stdlib.all_names()
+        self.report(codes.UNKNOWN_FUNCTION, span, f"unknown function '{name}'",
+                    hint=did_you_mean(name, pool))
+
+    def _visit_args(self: Resolver, args: tuple[n.Arg, ...], sc: Scope) -> None:
+        for a in args:
+            self.value(a.target if isinstance(a, n.OutputArg) else a.value, sc)
+
+    def is_variable(self: Resolver, e: n.Expr, sc: Scope) -> bool:
+        """Whether ``e`` denotes storage (a variable, field, element, dereference, address)."""
+        if isinstance(e, n.Name):
+            return isinstance(self.prog.symbol.get(id(e)), VarSymbol)
+        if isinstance(e, (n.Member, n.Index, n.BitAccess)):
+            return self.is_variable(e.base, sc) or isinstance(e.base, n.Deref)
+        return isinstance(e, (n.Deref, n.Location))
+
+    def _split(self: Resolver, sc: Scope, args: tuple[n.Arg, ...],
+               positional_names: list[str], extensible: bool,
+               allowed_named: dict[str, str], allowed_out: dict[str, str]
+               ) -> tuple[dict[str, n.Expr], dict[str, n.Expr], frozenset[str], bool]:
+        """Bind arguments to parameter names; report S4008/S4009/S4028. Returns bound inputs,
+        outputs, negated outputs and whether the call was non-formal (positional only)."""
+        from stvm.semantics.resolve import did_you_mean
+        bound: dict[str, n.Expr] = {}
+        outs: dict[str, n.Expr] = {}
+        negated: set[str] = set()
+        seen_named = False
+        pos = 0
+        for a in args:
+            if isinstance(a, n.PositionalArg):
+                if seen_named:
+                    self.report(codes.POSITIONAL_AFTER_NAMED, a.span,
+                                "a positional argument cannot follow named ones",
+                                hint="name every argument (IN := value) or none")
+                    self.value(a.value, sc)
+                    continue
+                if pos < len(positional_names):
+                    name = positional_names[pos]
+                elif extensible and positional_names:
+                    last = positional_names[-1]
+                    stem = last.rstrip("0123456789")
+                    start = int(last[len(stem):] or 0)
+                    name = f"{stem}{start + pos - len(positional_names) + 1}"
+                else:
+                    self.report(codes.UNKNOWN_PARAMETER, a.span,
+                                f"too many arguments: {len(positional_names)} expected")
+                    self.value(a.value, sc)
+                    pos += 1
+                    continue
+                bound[name] = a.value
+                pos += 1
+                continue
+            seen_named = True
+            key = a.name.upper()
+            table = allowed_out if isinstance(a, n.OutputArg) else allowed_named
+            other = allowed_named if isinstance(a, n.OutputArg) else allowed_out
+            expr = a.target if isinstance(a, n.OutputArg) else a.value
+            name = table.get(key)
+            if name is None and extensible and key.rstrip("0123456789") and not isinstance(
+                    a, n.OutputArg):
+                stem = positional_names[-1].rstrip("0123456789") if positional_names else ""
+                if stem and key.startswith(stem) and key[len(stem):].isdigit():
+                    name = key
+            if name is None:
+                if key in other:
+                    how = "'=>'" if isinstance(a, n.NamedArg) else "':='"
+                    msg = (f"'{a.name}' is an output: bind it with {how}"
+                           if isinstance(a, n.NamedArg) else
+                           f"'{a.name}' is an input: bind it with {how}")
+                    self.report(codes.UNKNOWN_PARAMETER, a.span, msg)
+                else:
+                    self.report(codes.UNKNOWN_PARAMETER, a.span,
+                                f"unknown parameter '{a.name}'",
+                                hint=did_you_mean(a.name, [*table.values(), *other.values()]))
+                self.value(expr, sc)
+                continue
+            dest = outs if isinstance(a, n.OutputArg) else bound
+            if name in dest:
+                self.report(codes.DUPLICATE_PARAMETER, a.span,
+                            f"parameter '{name}' is given twice")
+                self.value(expr, sc)
+                continue
+            dest[name] = expr
+            if isinstance(a, n.OutputArg) and a.negated:
+                negated.add(name)
+        nonformal = bool(args) and not seen_named
+        return bound, outs, frozenset(negated), nonformal
+
+    def _bind_output(self: Resolver, target: n.Expr, ptype: t.Type, sc: Scope,
+                     name: str) -> None:
+        ttype = self.lvalue(target, sc)
+        if isinstance(ttype, t.ErrorT) or isinstance(ptype, t.ErrorT):
+            return
+        if not t.can_widen(ptype, ttype):
+            conv = t.conversion_name(ptype, ttype)
+            self.report(codes.TYPE_MISMATCH, target.span,
+                        f"output '{name}' is {ptype} but its target is {ttype}",
+                        hint=f"use an intermediate variable and {conv}(...)" if conv else None)
+
+    def _bind_in_out(self: Resolver, arg: n.Expr, ptype: t.Type, sc: Scope,
+                     name: str) -> None:
+        atype = self.value(arg, sc)
+        if not self.is_variable(arg, sc):
+            self.report(codes.IN_OUT_NOT_VARIABLE, arg.span,
+                        f"VAR_IN_OUT '{name}' must be bound to a variable",
+                        hint="pass a variable: the callee may write to it")
+            return
+        if not isinstance(atype, t.ErrorT) and not isinstance(ptype, t.ErrorT) and \
+                t.base_of(atype) != t.base_of(ptype):
+            self.report(codes.TYPE_MISMATCH, arg.span,
+                        f"VAR_IN_OUT '{name}' is {ptype}, its argument is {atype}",
+                        hint="an in-out argument must have exactly the parameter's type")
+
+    # ------------------------------------------------------------------ user POUs
+    def bind_user(self: Resolver, node: Any, args: tuple[n.Arg, ...], pou: PouInfo,
+                  sc: Scope, instance: n.Expr | None) -> CallInfo:
+        inputs = pou.inputs()
+        in_outs = pou.in_outs()
+        outputs = pou.outputs()
+        positional = [v.name for v in inputs + in_outs]
+        named = {v.key: v.name for v in inputs + in_outs}
+        outnames = {v.key: v.name for v in outputs}
+        bound, outs, negated, nonformal = self._split(sc, args, positional, False, named,
+                                                      outnames)
+        by_name = {v.name: v for v in pou.variables.values()}
+        for pname, arg in bound.items():
+            v = by_name[pname]
+            if v.section == "VAR_IN_OUT":
+                self._bind_in_out(arg, self.var_type(v), sc, pname)
+            else:
+                self.use(arg, sc, self.var_type(v), f"parameter '{pname}'")
+        for pname, target in outs.items():
+            self._bind_output(target, self.var_type(by_name[pname]), sc, pname)
+        missing = [v.name for v in in_outs if v.name not in bound]
+        if pou.kind == "FUNCTION" and nonformal:
+            missing = [nm for nm in positional if nm not in bound]
+        if missing:
+            self.report(codes.MISSING_PARAMETER, node.span,
+                        f"call of {pou.name} leaves out " + ", ".join(missing),
+                        hint="VAR_IN_OUT parameters must always be bound" if pou.kind !=
+                        "FUNCTION" or not nonformal else
+                        "a call without parameter names must give every input")
+        ordered = {v.name: bound[v.name] for v in inputs + in_outs if v.name in bound}
+        sig = Signature(tuple((v.name, v.type) for v in inputs + in_outs + outputs),
+                        pou.return_type)
+        return CallInfo(pou, ordered, outs, sig, instance, negated)
+
+    # ------------------------------------------------------------------ standard
+    def bind_std(self: Resolver, node: Any, args: tuple[n.Arg, ...], std: StdFunction,
+                 sc: Scope, instance: n.Expr | None = None) -> t.Type:
+        ins = [p for p in std.params if p.direction != "OUT"]
+        outs_p = [p for p in std.params if p.direction == "OUT"]
+        positional = [p.name for p in ins]
+        bound, outs, negated, nonformal = self._split(
+            sc, args, positional, std.extensible, {p.name: p.name for p in ins},
+            {p.name: p.name for p in outs_p})
+        # parameter of each bound name (extensible inputs repeat the last one)
+        def param_of(name: str) -> Param:
+            return std.param(name) or Param(name, ins[-1].type, ins[-1].direction)
+        if std.kind == "FUNCTION":
+            missing = [p.name for p in ins if p.name not in bound]
+            if missing:
+                self.report(codes.MISSING_PARAMETER, node.span,
+                            f"call of {std.name} leaves out " + ", ".join(missing),
+                            hint=f"{std.name}(" + ", ".join(
+                                f"{p.name} : {p.type}" for p in ins) + ")")
+        # type the arguments, then bind generic families
+        arg_types = {name: self.expr(arg, sc) for name, arg in bound.items()}
+        groups: dict[str, t.Type | None] = {}
+        for name, typ in arg_types.items():
+            fam = param_of(name).type
+            if fam in t.GENERIC_FAMILIES and not isinstance(typ, t.LiteralT):
+                prev = groups.get(fam)
+                groups[fam] = typ if prev is None else (t.common_type(prev, typ) or prev)
+        concrete: dict[str, t.Type] = {}
+        for name, arg in bound.items():
+            p = param_of(name)
+            typ = arg_types[name]
+            if p.type in t.GENERIC_FAMILIES:
+                want = groups.get(p.type)
+                if want is None:  # literals only: the family's default
+                    want = _DEFAULT_FOR_FAMILY.get(p.type)
+                    if want is None:
+                        want = t.default_literal_type(typ) if isinstance(
+                            typ, t.LiteralT) else t.base_of(typ)
+                    groups[p.type] = want
+                if not t.in_family(want, p.type):
+                    self.report(codes.TYPE_MISMATCH, arg.span,
+                                f"parameter '{name}' of {std.name} must be {p.type},"
+                                f" found {want}")
+                    self._settle_any(arg, typ)
+                    concrete[name] = t.ERROR
+                    continue
+                self.conform(arg, typ, want, f"parameter '{name}' of {std.name}")
+                concrete[name] = want
+            elif p.type in ("STRING", "WSTRING"):
+                concrete[name] = self.conform(arg, typ, t.StringT(p.type == "WSTRING"),
+                                              f"parameter '{name}'")
+            else:
+                want = t.elementary(p.type) or t.ERROR
+                if p.direction == "IN_OUT":
+                    self._bind_in_out(arg, want, sc, name)
+                else:
+                    self.conform(arg, typ, want, f"parameter '{name}' of {std.name}")
+                concrete[name] = want
+        for name, target in outs.items():
+            ptype = t.elementary(param_of(name).type) or t.ERROR
+            self._bind_output(target, ptype, sc, name)
+            concrete[name] = ptype
+        ret: t.Type | None = None
+        if std.returns is not None:
+            if std.returns in t.GENERIC_FAMILIES:
+                ret = groups.get(std.returns) or t.ERROR
+            elif std.returns in ("STRING", "WSTRING"):
+                ret = t.StringT(std.returns == "WSTRING")
+            else:
+                ret = t.elementary(std.returns) or t.ERROR
+        if std.conversion and len(bound) == 1:
+            (arg,) = bound.values()
+            v = self.prog.constant.get(id(arg), c.NOT_CONSTANT)
+            if v is not c.NOT_CONSTANT and ret is not None:
+                folded = c.convert(v, concrete.get("IN", t.ERROR), ret)
+                if folded is not c.NOT_CONSTANT:
+                    self.prog.constant[id(node)] = folded
+        sig = Signature(tuple(concrete.items()), ret)
+        ordered = {nm: bound[nm] for nm in sorted(bound, key=lambda k: _order(std, k))}
+        self.prog.call[id(node)] = CallInfo(std, ordered, outs, sig, instance, negated)
+        return ret if ret is not None else t.ERROR
+
+
+def _order(std: StdFunction, name: str) -> tuple[int, int]:
+    for i, p in enumerate(std.params):
+        if p.name == name:
+            return (i, 0)
+    digits = "".join(ch for ch in name if ch.isdigit())
+    return (len(std.params), int(digits or 0))

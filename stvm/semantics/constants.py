@@ -1,0 +1,134 @@
+"""Constant folding: the value of an operator applied to constants, with IEC semantics.
+
+The resolver calls :func:`fold_binary` / :func:`fold_unary` when every operand of an
+expression is constant, and :func:`fit` when a constant takes its final type. Folding follows
+the run time exactly (integers wrap to their width, integer division truncates toward zero,
+MOD takes the sign of the dividend, REAL is rounded to float32), so a folded constant and the
+value computed on the PLC never differ. A fold that would fault at run time (division by zero)
+returns :data:`NOT_CONSTANT` and is left to the run time.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+from typing import Any
+
+from stvm.semantics import types as t
+
+NOT_CONSTANT: Any = object()
+
+
+def round_real(x: float) -> float:
+    """Round ``x`` to IEEE float32, as a REAL store does (overflow gives +-inf)."""
+    try:
+        return struct.unpack("<f", struct.pack("<f", x))[0]
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
+def wrap(value: int, typ: t.Elementary) -> int:
+    """``value`` wrapped to the width of integer or bit-string type ``typ``."""
+    rng = typ.range
+    if rng is None:
+        return value
+    span = rng[1] - rng[0] + 1
+    return (value - rng[0]) % span + rng[0]
+
+
+def fit(value: Any, typ: t.Type) -> Any:
+    """The constant ``value`` as type ``typ`` stores it (float for reals, rounded for REAL)."""
+    typ = t.base_of(typ)
+    if not isinstance(typ, t.Elementary):
+        return value
+    if typ.is_real:
+        v = float(value)
+        return round_real(v) if typ.name == "REAL" else v
+    if typ.is_bool:
+        return bool(value)
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, int) and (typ.is_integer or typ.is_bitstring):
+        return wrap(value, typ)
+    return value
+
+
+def _int_div(a: int, b: int) -> int:
+    q = abs(a) // abs(b)
+    return q if (a >= 0) == (b >= 0) else -q
+
+
+def fold_binary(op: str, a: Any, b: Any, operand: t.Type, result: t.Type) -> Any:
+    """Fold ``a op b`` where both operands have type ``operand``; the result has ``result``."""
+    real = isinstance(operand, t.Elementary) and operand.is_real
+    real = real or (isinstance(operand, t.LiteralT) and operand.family == "REAL")
+    try:
+        if op in ("=", "<>", "<", ">", "<=", ">="):
+            return {"=": a == b, "<>": a != b, "<": a < b, ">": a > b,
+                    "<=": a <= b, ">=": a >= b}[op]
+        if op in ("AND", "AND_THEN"):
+            v = (a and b) if isinstance(a, bool) else (a & b)
+        elif op in ("OR", "OR_ELSE"):
+            v = (a or b) if isinstance(a, bool) else (a | b)
+        elif op == "XOR":
+            v = (a != b) if isinstance(a, bool) else (a ^ b)
+        elif op == "+":
+            v = a + b
+        elif op == "-":
+            v = a - b
+        elif op == "*":
+            v = a * b
+        elif op == "/":
+            if b == 0:
+                return NOT_CONSTANT
+            v = a / b if real or isinstance(a, float) else _int_div(int(a), int(b))
+        elif op == "MOD":
+            if b == 0:
+                return NOT_CONSTANT
+            v = int(a) - _int_div(int(a), int(b)) * int(b)
+        elif op == "**":
+            v = float(a) ** float(b)
+            if isinstance(v, complex):
+                return NOT_CONSTANT
+        else:
+            return NOT_CONSTANT
+    except (OverflowError, TypeError, ValueError, ZeroDivisionError):
+        return NOT_CONSTANT
+    if isinstance(result, t.LiteralT):
+        return float(v) if result.family == "REAL" else v
+    return fit(v, result)
+
+
+def fold_unary(op: str, a: Any, result: t.Type) -> Any:
+    """Fold ``op a`` ("-", "+" or "NOT") into ``result``."""
+    if op == "-":
+        v = -a
+    elif op == "+":
+        v = a
+    elif op == "NOT":
+        if isinstance(a, bool):
+            v = not a
+        elif isinstance(result, t.Elementary) and result.range is not None:
+            v = ~a
+        else:
+            return NOT_CONSTANT
+    else:
+        return NOT_CONSTANT
+    if isinstance(result, t.LiteralT):
+        return v
+    return fit(v, result)
+
+
+def convert(value: Any, src: t.Type, dst: t.Type) -> Any:
+    """Fold a standard conversion ``SRC_TO_DST(value)``; reals to integers round half to even,
+    as IEC 61131-3 specifies for *_TO_* (TRUNC truncates instead)."""
+    dst = t.base_of(dst)
+    if not isinstance(dst, t.Elementary):
+        return NOT_CONSTANT
+    if isinstance(value, float) and (dst.is_integer or dst.is_bitstring):
+        if math.isnan(value) or math.isinf(value):
+            return NOT_CONSTANT
+        value = round(value)
+    if dst.is_bool:
+        return bool(value)
+    return fit(value, dst)
