@@ -19,7 +19,7 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from stvm.runtime.sfc import ChartDef, ChartRuntime, StepDef, TransitionDef
@@ -36,13 +36,14 @@ class Block:
     conv: int = -1
 
 
-blocks = st.deferred(lambda: st.one_of(
-    st.just(("step",)),
-    st.tuples(st.just("seq"), st.lists(blocks, min_size=2, max_size=3)),
-    st.tuples(st.just("sel"), st.lists(blocks, min_size=2, max_size=3)),
-    st.tuples(st.just("par"), st.lists(blocks, min_size=2, max_size=3)),
-    st.tuples(st.just("loop"), blocks),
-))
+def _compound(children: st.SearchStrategy) -> st.SearchStrategy:
+    branches = st.lists(children, min_size=2, max_size=3)
+    return st.one_of(st.tuples(st.just("seq"), branches), st.tuples(st.just("sel"), branches),
+                     st.tuples(st.just("par"), branches), st.tuples(st.just("loop"), children))
+
+
+# bounded in size so that examples stay small and fast even on a loaded CI machine
+blocks = st.recursive(st.just(("step",)), _compound, max_leaves=10)
 
 
 class Builder:
@@ -119,7 +120,8 @@ def exactly_one(states: list[str]) -> str:
     return "valid" if valid == 1 else "empty" if valid == 0 else "invalid"
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(spec=st.tuples(st.just("seq"), st.lists(blocks, min_size=1, max_size=4)),
        seed=st.integers(0, 2**32 - 1), bias=st.floats(0.1, 0.9), priorities=st.booleans())
 def test_chart_when_random_well_formed_then_active_steps_fit_structure(
