@@ -81,6 +81,7 @@ class ScanHost:
         self._thread: threading.Thread | None = None
         self._closing = False
         self._want_run = True
+        self._published_state = self.state
         self._write_status()
         self._snapshot = self.memory.snapshot(0)
 
@@ -126,6 +127,8 @@ class ScanHost:
             self.fault = None if self.state == STATE_FAULT else self.fault
             self.state = STATE_RUN
             self._cond.notify()
+        if self._thread is None:
+            self._publish()
 
     def stop_plc(self) -> None:
         with self._cond:
@@ -133,6 +136,8 @@ class ScanHost:
             if self.state == STATE_RUN:
                 self.state = STATE_STOP
             self._cond.notify()
+        if self._thread is None:
+            self._publish()
 
     def __enter__(self) -> ScanHost:
         return self
@@ -167,7 +172,8 @@ class ScanHost:
         next_tick = time.monotonic()
         while True:
             with self._cond:
-                while not self._closing and not self._pending:
+                while (not self._closing and not self._pending
+                       and self._published_state == self.state):
                     wait = next_tick - time.monotonic()
                     if self.state == STATE_RUN and wait <= 0:
                         break
@@ -175,6 +181,8 @@ class ScanHost:
                 if self._closing:
                     return
             self._drain()
+            if self._published_state != self.state:  # RUN/STOP switched: show it at once
+                self._publish()
             now = time.monotonic()
             if self.state == STATE_RUN and now >= next_tick:
                 self._scan_once()
@@ -208,6 +216,7 @@ class ScanHost:
                     fut.set_exception(exc)
 
     def _publish(self) -> None:
+        self._published_state = self.state
         self._write_status()
         self._snapshot = self.memory.snapshot(self.scan_count)
 
