@@ -1,0 +1,154 @@
+(* Drive: targets, kinematics, the three Twido PIDs and the valve outputs, from the step flags.
+
+   Runs after Graph in the same scan, so the outputs follow the steps the chart has just
+   activated: STOP closes every valve in the scan that sees it. A move step opens its valves
+   only while the integer error is not zero (so a joint already at its setpoint passes through
+   its move step without opening anything, which is the seed's "error(1) = 0" skip), and the
+   proportional valve carries the PID output of the joint that moves, 0 otherwise.
+
+   Status codes written to STATUS when a target is refused: 10 * point + reason, point 1 pick,
+   2 place, 3 rest, 4 the single-move target X0/Y0/Z0; reason 1 outside the workspace, 2 outside
+   the joint limits. A joint that has not reached its setpoint after MOVE_TIMEOUT latches
+   FAULT_CODE = 100 + joint and the graph returns to STATE0. *)
+PROGRAM Drive
+    VAR_EXTERNAL
+        DCV_J1_CCW, DCV_J1_CW, DCV_J2_CCW, DCV_J2_CW, DCV_J3_CCW, DCV_J3_CW : BOOL;
+        MAIN_VALVE, GRIPPER : BOOL;
+        PROP_VALVE : INT;
+        X0, Y0, Z0 : REAL;
+        PICK_X, PICK_Y, PICK_Z, PLACE_X, PLACE_Y, PLACE_Z, REST_X, REST_Y, REST_Z : REAL;
+        Z1_ACT, Z1_DIS, Z2_ACT, Z2_DIS, Z3_ACT, Z3_DIS : INT;
+        Z_DIS1, Z_DIS2, Z_DIS3 : REAL;
+        PID0_OUT, PID1_OUT, PID2_OUT : INT;
+        STATUS, FAULT_CODE : INT;
+        ST1, ST2, ST3, ST4, ST5, ST6, ST8, ST9, ST10, ST11, ST12, ST13 : BOOL;
+        ST15, ST16, ST17, ST18, ST19, ST20 : BOOL;
+        PH_CHECK, PH_PICK, PH_PLACE, PH_REST, PH_MOVE : BOOL;
+        GRIP_CMD, FAULT_ACTIVE, CHECK_OK, CHECK_DONE, TARGET_OK, TARGET_REFUSED : BOOL;
+    END_VAR
+    VAR CONSTANT
+        MOVE_TIMEOUT : TIME := T#40s;
+    END_VAR
+    VAR
+        ik : InverseKinematics;
+        pid0, pid1, pid2 : TwidoPid;
+        joint_timer : TON;
+        refuse : INT;
+        joint : INT;
+        last_joint : INT;
+        open1, open2, open3 : BOOL;
+    END_VAR
+
+    (* a new command clears a latched fault *)
+    IF PH_CHECK OR PH_MOVE THEN
+        FAULT_ACTIVE := FALSE;
+        FAULT_CODE := 0;
+    END_IF;
+
+    (* the cycle loads the point of its current step into the move target *)
+    IF PH_PICK THEN
+        X0 := PICK_X; Y0 := PICK_Y; Z0 := PICK_Z;
+    ELSIF PH_PLACE THEN
+        X0 := PLACE_X; Y0 := PLACE_Y; Z0 := PLACE_Z;
+    ELSIF PH_REST THEN
+        X0 := REST_X; Y0 := REST_Y; Z0 := REST_Z;
+    END_IF;
+
+    (* check all three points before the cycle moves anything *)
+    IF PH_CHECK AND NOT CHECK_DONE THEN
+        refuse := 0;
+        ik(X := PICK_X, Y := PICK_Y, Z := PICK_Z);
+        IF ik.STATUS <> 0 THEN
+            refuse := 10 + ik.STATUS;
+        ELSE
+            ik(X := PLACE_X, Y := PLACE_Y, Z := PLACE_Z);
+            IF ik.STATUS <> 0 THEN
+                refuse := 20 + ik.STATUS;
+            ELSE
+                ik(X := REST_X, Y := REST_Y, Z := REST_Z);
+                IF ik.STATUS <> 0 THEN
+                    refuse := 30 + ik.STATUS;
+                END_IF;
+            END_IF;
+        END_IF;
+        CHECK_OK := refuse = 0;
+        CHECK_DONE := TRUE;
+        IF CHECK_OK THEN
+            STATUS := 1;
+        ELSE
+            STATUS := refuse;
+        END_IF;
+    ELSIF NOT PH_CHECK THEN
+        CHECK_DONE := FALSE;
+    END_IF;
+
+    (* STATE1: solve the move target; the graph reads TARGET_OK in the next scan *)
+    IF ST1 THEN
+        ik(X := X0, Y := Y0, Z := Z0);
+        TARGET_OK := ik.STATUS = 0;
+        TARGET_REFUSED := NOT TARGET_OK;
+        IF TARGET_OK THEN
+            Z_DIS1 := ik.THETA1;
+            Z_DIS2 := ik.THETA2;
+            Z_DIS3 := ABS(ik.THETA3);
+            Z1_DIS := REAL_TO_INT(Z_DIS1);
+            Z2_DIS := REAL_TO_INT(Z_DIS2);
+            Z3_DIS := REAL_TO_INT(Z_DIS3);
+            STATUS := 1;
+        ELSE
+            STATUS := 40 + ik.STATUS;
+        END_IF;
+    ELSE
+        TARGET_REFUSED := FALSE;
+    END_IF;
+
+    (* valves: a move step opens only while its joint's integer error is not zero *)
+    open1 := (ST5 AND Z1_ACT < Z1_DIS) OR (ST6 AND Z1_ACT > Z1_DIS);
+    open2 := (ST12 AND Z2_ACT < Z2_DIS) OR (ST13 AND Z2_ACT > Z2_DIS);
+    open3 := (ST19 AND Z3_ACT < Z3_DIS) OR (ST20 AND Z3_ACT > Z3_DIS);
+    DCV_J1_CCW := open1 AND ST5;
+    DCV_J1_CW := open1 AND ST6;
+    DCV_J2_CCW := open2 AND ST12;
+    DCV_J2_CW := open2 AND ST13;
+    DCV_J3_CCW := open3 AND ST19;
+    DCV_J3_CW := open3 AND ST20;
+    MAIN_VALVE := open1 OR open2 OR open3;
+
+    (* the seed's PID settings: Kp 5000, Ti 12000, Td 0, Ts 2; limits per joint *)
+    pid0(ENABLE := open1, DIRECT := ST6, SP := Z1_DIS, PV := Z1_ACT, KP := 5000, TI := 12000,
+         TD := 0, TS := 2, OUT_MIN := 1023, OUT_MAX := 1440);
+    pid1(ENABLE := open2, DIRECT := ST13, SP := Z2_DIS, PV := Z2_ACT, KP := 5000, TI := 12000,
+         TD := 0, TS := 2, OUT_MIN := 1280, OUT_MAX := 2000);
+    pid2(ENABLE := open3, DIRECT := ST20, SP := Z3_DIS, PV := Z3_ACT, KP := 5000, TI := 12000,
+         TD := 0, TS := 2, OUT_MIN := 1230, OUT_MAX := 1640);
+    PID0_OUT := pid0.OUT;
+    PID1_OUT := pid1.OUT;
+    PID2_OUT := pid2.OUT;
+    IF open1 THEN
+        PROP_VALVE := pid0.OUT;
+    ELSIF open2 THEN
+        PROP_VALVE := pid1.OUT;
+    ELSIF open3 THEN
+        PROP_VALVE := pid2.OUT;
+    ELSE
+        PROP_VALVE := 0;
+    END_IF;
+    GRIPPER := GRIP_CMD;
+
+    (* supervision: the joint being positioned must get there within MOVE_TIMEOUT *)
+    IF ST2 OR ST3 OR ST4 OR ST5 OR ST6 THEN
+        joint := 1;
+    ELSIF ST8 OR ST9 OR ST10 OR ST11 OR ST12 OR ST13 THEN
+        joint := 2;
+    ELSIF ST15 OR ST16 OR ST17 OR ST18 OR ST19 OR ST20 THEN
+        joint := 3;
+    ELSE
+        joint := 0;
+    END_IF;
+    joint_timer(IN := joint <> 0 AND joint = last_joint, PT := MOVE_TIMEOUT);
+    last_joint := joint;
+    IF joint_timer.Q THEN
+        FAULT_ACTIVE := TRUE;
+        FAULT_CODE := 100 + joint;
+    END_IF;
+END_PROGRAM
