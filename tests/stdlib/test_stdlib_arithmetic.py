@@ -58,15 +58,19 @@ def test_div_when_int_min_by_minus_one_then_wraps() -> None:
     assert impl("MOD", ["INT", "INT"])(-7, 2) == -1
 
 
+def _same(a: float, b: np.float32) -> bool:
+    return (math.isnan(a) and bool(np.isnan(b))) or a == float(b)
+
+
 @given(f32, f32, f32)
 def test_add_sub_mul_when_real_then_equal_numpy_float32(a: float, b: float, c: float) -> None:
     x, y, z = np.float32(a), np.float32(b), np.float32(c)
     with np.errstate(all="ignore"):
-        assert impl("ADD", ["REAL"] * 3)(a, b, c) == float((x + y) + z)
-        assert impl("MUL", ["REAL"] * 3)(a, b, c) == float((x * y) * z)
-        assert impl("SUB", ["REAL"] * 2)(a, b) == float(x - y)
+        assert _same(impl("ADD", ["REAL"] * 3)(a, b, c), (x + y) + z)
+        assert _same(impl("MUL", ["REAL"] * 3)(a, b, c), (x * y) * z)
+        assert _same(impl("SUB", ["REAL"] * 2)(a, b), x - y)
         if b != 0.0:
-            assert impl("DIV", ["REAL"] * 2)(a, b) == float(x / y)
+            assert _same(impl("DIV", ["REAL"] * 2)(a, b), x / y)
 
 
 def test_real_when_overflowing_then_infinity_not_exception() -> None:
