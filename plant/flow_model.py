@@ -120,12 +120,13 @@ class FlowPlant(PlantBase):
         self._dirs_lines = [DelayLine(self._dcv_delay, 0) for _ in range(3)]
         self._main_line = DelayLine(self._main_delay, False)
         self._fcv_line = DelayLine(self._fcv_delay, 0.0)
+        self._all_lines = (*self._dirs_lines, self._main_line, self._fcv_line)
         self._p_s = self._p_unl
         self._q_tot = 0.0
-        self._rates: dict[str, float] = {}
-        # Integrated volumes, m^3. Balance: pump = relief + unloading + tank + storage.
-        self.volumes = dict.fromkeys(("pump", "relief", "unloading", "actuators", "leakage",
-                                      "tank", "storage"), 0.0)
+        # last interval's mean (pump, relief, unloading, actuators, leakage) flows and the
+        # integrated volumes of the same, m^3 (kept as plain floats: this is the hot path)
+        self._rates = (0.0, 0.0, 0.0, 0.0, 0.0)
+        self._vols = [0.0, 0.0, 0.0, 0.0, 0.0]
 
     def _command(self, dirs: list[int], main: bool, volts: float) -> None:
         t = self.t_ns
@@ -163,9 +164,18 @@ class FlowPlant(PlantBase):
         return out
 
     @property
+    def volumes(self) -> dict[str, float]:
+        """Integrated volumes, m^3. Balance: pump = relief + unloading + tank + storage."""
+        pump, relief, unl, act, leak = self._vols
+        return {"pump": pump, "relief": relief, "unloading": unl, "actuators": act,
+                "leakage": leak, "tank": act + leak, "storage": 0.0}
+
+    @property
     def flows(self) -> dict[str, float]:
         """Mean flows (m^3/s) over the last interval integrated; joint_i = D_i*qd_i."""
-        out = dict(self._rates)
+        pump, relief, unl, act, leak = self._rates
+        out = {"pump": pump, "relief": relief, "unloading": unl, "actuators": act, "fcv": act,
+               "leakage": leak, "tank": act + leak}
         for i in range(3):
             out[f"joint{i + 1}"] = self._D[i] * self._qd[i]
         return out
@@ -182,16 +192,18 @@ class FlowPlant(PlantBase):
         t_end = t + dt_ns
         lines = self._dirs_lines
         main_line, fcv_line = self._main_line, self._fcv_line
+        every = self._all_lines
         while t < t_end:
-            dirs = [ln.advance(t) for ln in lines]
-            main = main_line.advance(t)
-            ys = fcv_line.advance(t)
             nxt = t_end
-            for ln in (lines[0], lines[1], lines[2], main_line, fcv_line):
-                e = ln.next_event(t)
-                if e is not None and e < nxt:
-                    nxt = e
-            self._interval((nxt - t) * 1e-9, dirs, main, ys)
+            for ln in every:
+                if ln._queue:
+                    ln.advance(t)
+                    if ln._queue:
+                        e = ln._queue[0][0]
+                        if e < nxt:
+                            nxt = e
+            self._interval((nxt - t) * 1e-9, [lines[0].value, lines[1].value, lines[2].value],
+                           main_line.value, fcv_line.value)
             t = nxt
         self.t_ns = t_end
 
@@ -199,7 +211,7 @@ class FlowPlant(PlantBase):
         q, D, lo, hi = self._q, self._D, self._lo, self._hi
         g2, g3 = self._loads()
         loads = (0.0, g2, g3)
-        vol = self.volumes
+        vol = self._vols
         qd = [0.0, 0.0, 0.0]
         while T > 0.0:
             flowing: list[int] = []
@@ -254,22 +266,19 @@ class FlowPlant(PlantBase):
                 ps_int = (self._p_cr * seg + ov * (self._q_th * seg - vflow)) / den
                 v_pump = self._q_th * seg - self._c_lp * ps_int
                 v_leak = g_leak * ps_int
-                vol["pump"] += v_pump
-                vol["actuators"] += vflow
-                vol["leakage"] += v_leak
-                vol["tank"] += vflow + v_leak
-                vol["relief"] += v_pump - vflow - v_leak
+                v_rv = v_pump - vflow - v_leak
+                vol[0] += v_pump
+                vol[1] += v_rv
+                vol[3] += vflow
+                vol[4] += v_leak
                 self._p_s = ps_int / seg
-                self._rates = {"pump": v_pump / seg, "relief": (v_pump - vflow - v_leak) / seg,
-                               "unloading": 0.0, "actuators": vflow / seg, "fcv": vflow / seg,
-                               "leakage": v_leak / seg, "tank": (vflow + v_leak) / seg}
+                self._rates = (v_pump / seg, v_rv / seg, 0.0, vflow / seg, v_leak / seg)
             else:
                 v_pump = (self._q_th - self._c_lp * self._p_unl) * seg
-                vol["pump"] += v_pump
-                vol["unloading"] += v_pump
+                vol[0] += v_pump
+                vol[2] += v_pump
                 self._p_s = self._p_unl
-                self._rates = {"pump": v_pump / seg, "relief": 0.0, "unloading": v_pump / seg,
-                               "actuators": 0.0, "fcv": 0.0, "leakage": 0.0, "tank": 0.0}
+                self._rates = (v_pump / seg, 0.0, v_pump / seg, 0.0, 0.0)
             self._q_tot = vflow / seg
             for i in range(3):
                 if i in flowing or loads[i] == 0.0:

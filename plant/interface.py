@@ -65,6 +65,9 @@ class PlantBase:
         self.seed = seed
         self._coils = [(j.ccw_coil, j.cw_coil, j.ccw_sign) for j in cfg.joints]
         self._digital: dict[str, bool] = {}
+        self._digital_in: dict[str, bool] | None = None
+        self._dirs = [0, 0, 0]
+        self._main = False
         self._analog: dict[str, int] = {}
         self._volts_per_count = cfg.io.analog_out_full_scale_v / cfg.io.analog_out_counts
         self.sensors = PotentiometerBank(cfg, seed)
@@ -78,9 +81,18 @@ class PlantBase:
     def set_outputs(self, digital: Mapping[str, bool],
                     analog: Mapping[str, int] | None = None) -> None:
         """Latch the PLC's published outputs; they act after each valve's dead time."""
-        self._digital.update(digital)
+        if digital != self._digital_in:
+            self._digital_in = dict(digital)
+            self._digital.update(digital)
+            self._decode_digital()
         if analog:
             self._analog.update(analog)
+        io = self.config.io
+        counts = int(self._analog.get(io.fcv_command, 0))
+        volts = min(max(counts * self._volts_per_count, 0.0), io.analog_out_full_scale_v)
+        self._command(self._dirs, self._main, volts)
+
+    def _decode_digital(self) -> None:
         d = self._digital
         dirs = []
         for ccw, cw, sign in self._coils:
@@ -90,15 +102,12 @@ class PlantBase:
                 dirs.append(0)
             else:
                 dirs.append(sign if a else (-sign if b else 0))
-        io = self.config.io
-        main = bool(d.get(io.main_valve, False))
-        counts = int(self._analog.get(io.fcv_command, 0))
-        volts = min(max(counts * self._volts_per_count, 0.0), io.analog_out_full_scale_v)
-        grip = bool(d.get(io.gripper, False))
+        self._dirs = dirs
+        self._main = bool(d.get(self.config.io.main_valve, False))
+        grip = bool(d.get(self.config.io.gripper, False))
         if grip != self._grip_cmd:
             self._grip_cmd = grip
             self._grip_since = self.t_ns
-        self._command(dirs, main, volts)
 
     def _command(self, dirs: list[int], main: bool, volts: float) -> None:
         raise NotImplementedError
@@ -143,6 +152,9 @@ class PlantBase:
 
     def _reset_io(self) -> None:
         self._digital.clear()
+        self._digital_in = None
+        self._dirs = [0, 0, 0]
+        self._main = False
         self._analog.clear()
         self.t_ns = 0
         self._grip_cmd = self._grip_state = False

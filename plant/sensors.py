@@ -22,6 +22,7 @@ import numpy as np
 from plant.config import PlantConfig
 
 _BLOCK = 1024
+_DEG = 180.0 / math.pi
 
 # PLC-side conversions (degrees from volts). Joints 1-2: the chapter-5 lines (the listing's
 # coefficients were not extracted); joint 3: the listing's |-10.564*V - 30.77| (rungs 0-6).
@@ -81,7 +82,7 @@ class PotentiometerBank:
 
     def voltage(self, ch: int, q_rad: float) -> float:
         """Noise-free wiper voltage of channel ch for a joint angle (rad), before clipping."""
-        v = (math.degrees(q_rad) - self._offset[ch]) / self._slope[ch]
+        v = (q_rad * _DEG - self._offset[ch]) / self._slope[ch]
         return v * self._gain[ch] + self._voff[ch]
 
     def read(self, q: Sequence[float]) -> dict[str, int]:
@@ -89,12 +90,21 @@ class PotentiometerBank:
         out = {}
         top = self._levels - 1
         sigma = self._sigma
+        scale = self._scale
+        pos = self._pos
+        blocks = self._blocks
         for ch, name in enumerate(self.names):
-            v = self.voltage(ch, q[ch])
+            v = (q[ch] * _DEG - self._offset[ch]) / self._slope[ch] * self._gain[ch] \
+                + self._voff[ch]
             if sigma:
-                v += sigma * self._noise(ch)
-            raw = math.floor(v * self._scale)
-            out[name] = 0 if raw < 0 else (top if raw > top else raw)
+                if pos[ch] >= len(blocks[ch]):
+                    v += sigma * self._noise(ch)
+                else:
+                    v += sigma * blocks[ch][pos[ch]]
+                    pos[ch] += 1
+            x = v * scale
+            # int() truncates, which equals floor for x >= 0; negative values clip to 0
+            out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
         self.reads += 1
         return out
 
