@@ -1,0 +1,307 @@
+"""Calls: user functions, standard functions, and FB invocations.
+
+User FUNCTIONs become Python functions taking their inputs and in-outs positionally, in
+declaration order (a parameter left out gets its declared initial value); a function with
+VAR_OUTPUTs or scalar VAR_IN_OUTs returns ``(result, outputs..., in-outs...)``. Scalar in-outs
+are passed by copy-in/copy-out, which equals by-reference unless the callee also reaches the
+same variable another way (through a VAR_EXTERNAL) during the call; aggregates are passed as
+the object itself, so they are truly by reference.
+
+Standard functions are either inlined (arithmetic, comparison, selection, trivial widening
+conversions: an expression costs what the operator costs) or bound at compile time to the
+library's implementation for the concrete argument types (``stvm.stdlib.impl``), so a call
+never dispatches on types at run time.
+
+An FB invocation assigns the given inputs to the instance, runs it (``inst._body()`` for a user
+FB, ``inst.execute(_now)`` for a standard one, ``_now`` being the scan's virtual timestamp in
+ns), then copies the ``=>`` outputs out. Inputs not given keep their previous values.
+"""
+
+from __future__ import annotations
+
+from stvm.codegen import expr as ex
+from stvm.codegen import values
+from stvm.codegen.context import CodegenError, Ctx
+from stvm.codegen.values import F32_ROUND, base, int_width
+from stvm.semantics import model as m
+from stvm.semantics import types as t
+from stvm.syntax import nodes as n
+
+_INLINE_ARITH = {"ADD": "+", "SUB": "-", "MUL": "*", "DIV": "/", "MOD": "MOD", "AND": "AND",
+                 "OR": "OR", "XOR": "XOR"}
+_INLINE_CMP = {"GT": ">", "GE": ">=", "EQ": "==", "LE": "<=", "LT": "<", "NE": "!="}
+
+
+def call_info(ctx: Ctx, node: n.Node) -> m.CallInfo:
+    info = ctx.prog.call.get(id(node))
+    if info is None:
+        raise CodegenError("call is not resolved", node.span)
+    return info
+
+
+def user_params(pou: m.PouInfo) -> list[m.VarSymbol]:
+    return [v for v in pou.variables.values() if v.section in ("VAR_INPUT", "VAR_IN_OUT")]
+
+
+def returned_names(pou: m.PouInfo) -> list[m.VarSymbol]:
+    """Variables a user function returns after its result: outputs, then scalar in-outs."""
+    outs = [v for v in pou.variables.values() if v.section == "VAR_OUTPUT"]
+    ios = [v for v in pou.variables.values()
+           if v.section == "VAR_IN_OUT" and values.is_scalar(v.type)]
+    return outs + ios
+
+
+def function_call_expr(ctx: Ctx, e: n.Call) -> tuple[str, bool]:
+    return call_with_info(ctx, call_info(ctx, e), e)
+
+
+def call_with_info(ctx: Ctx, info: m.CallInfo, e: n.Node) -> tuple[str, bool]:
+    """A function call (user or standard) as an expression, outputs stored as side effects."""
+    target = info.target
+    if isinstance(target, m.PouInfo):
+        code, extra = _user_function_call(ctx, info, target, e)
+        if not extra:
+            return code, True
+        tmp = ctx.temp()
+        stores = [store_expr(ctx, tgt, f"{tmp}[{i}]") for i, tgt in extra]
+        return f"(({tmp} := {code}), {', '.join(stores)}, {tmp}[0])[-1]", True
+    code, outs = _std_function_call(ctx, info, target, e)
+    if not outs:
+        return code, True
+    tmp = ctx.temp()
+    stores = [store_expr(ctx, tgt, f"{tmp}[{i}]") for i, tgt in outs]
+    return f"(({tmp} := {code}), {', '.join(stores)}, None)[-1]", True
+
+
+def _user_function_call(ctx: Ctx, info: m.CallInfo, pou: m.PouInfo, e: n.Node
+                        ) -> tuple[str, list[tuple[int, n.Expr]]]:
+    from stvm.codegen.pou import initial_code
+
+    bound = {k.upper(): v for k, v in info.bound.items()}
+    args: list[str] = []
+    for p in user_params(pou):
+        arg = bound.get(p.key)
+        args.append(ex.value(ctx, arg) if arg is not None else initial_code(ctx, p))
+    code = ctx.em.mark(f"F_{pou.key}({', '.join(args)})", e.span)
+    extra: list[tuple[int, n.Expr]] = []
+    outs = {k.upper(): v for k, v in info.outputs.items()}
+    for i, v in enumerate(returned_names(pou), start=1):
+        if v.section == "VAR_OUTPUT" and v.key in outs:
+            extra.append((i, outs[v.key]))
+        elif v.section == "VAR_IN_OUT" and v.key in bound:
+            extra.append((i, bound[v.key]))
+    return code, extra
+
+
+def _std_function_call(ctx: Ctx, info: m.CallInfo, fn: m.StdFunction, e: n.Node
+                       ) -> tuple[str, list[tuple[int, n.Expr]]]:
+    name = fn.name.upper()
+    params = info.overload.params
+    bound = {k.upper(): v for k, v in info.bound.items()}
+    args = [bound[p.upper()] for p, _ in params if p.upper() in bound]
+    arg_types = [ty for p, ty in params if p.upper() in bound]
+    result = info.overload.returns
+    inline = _inline_std(ctx, name, args, arg_types, result, e)
+    if inline is not None:
+        return inline, []
+    fn_name = ex.std_impl(ctx, name, arg_types)
+    code = ctx.em.mark(f"{fn_name}({', '.join(ex.value(ctx, a) for a in args)})", e.span)
+    outs: list[tuple[int, n.Expr]] = []
+    if info.outputs:
+        std = _std_outputs(fn)
+        for i, pname in enumerate(std):
+            tgt = {k.upper(): v for k, v in info.outputs.items()}.get(pname.upper())
+            if tgt is not None:
+                outs.append((i, tgt))
+    return code, outs
+
+
+def _std_outputs(fn: m.StdFunction) -> list[str]:
+    return [p.name for p in fn.params if p.direction == "OUT"]
+
+
+def _inline_std(ctx: Ctx, name: str, args: list[n.Expr], types: list[t.Type],
+                result: t.Type | None, e: n.Node) -> str | None:
+    """Inline code for the hot standard functions, or None to call the library."""
+    if not args:
+        return None
+    rt = result if result is not None else types[0]
+    if name in _INLINE_ARITH and (name not in ("SUB", "DIV", "MOD") or len(args) == 2):
+        b = base(rt)
+        if not (isinstance(b, t.Elementary) and (b.is_numeric or b.is_bitstring)):
+            return None
+        code, exact = ex.arith(ctx, _INLINE_ARITH[name], rt, list(args), e)
+        return code if exact else values.wrap_code(rt, code)
+    if name in _INLINE_CMP and (name != "NE" or len(args) == 2):
+        codes = [ex.value(ctx, a) for a in args]
+        return "(" + f" {_INLINE_CMP[name]} ".join(codes) + ")"
+    if name == "MOVE" and len(args) == 1:
+        return ex.value(ctx, args[0])
+    if name in ("MAX", "MIN") and len(args) >= 2 and values.is_scalar(rt):
+        return f"{name.lower()}({', '.join(ex.value(ctx, a) for a in args)})"
+    if name == "LIMIT" and len(args) == 3 and values.is_scalar(rt):
+        mn, x, mx = (ex.value(ctx, a) for a in args)
+        return f"min(max({x}, {mn}), {mx})"
+    if name == "SEL" and len(args) == 3:
+        g, a, b = (ex.value(ctx, x) for x in args)
+        return f"({a}, {b})[{g}]"  # both inputs evaluated, as in the standard
+    if name == "ABS" and len(args) == 1:
+        code = f"abs({ex.value(ctx, args[0])})"
+        w = int_width(rt)
+        return values.wrap_code(rt, code) if w and w[1] else code
+    if name == "NOT" and len(args) == 1:
+        if values.is_bool(rt):
+            return f"(not {ex.value(ctx, args[0])})"
+        w = int_width(rt)
+        return f"({ex.value(ctx, args[0])} ^ {(1 << w[0]) - 1})" if w else None
+    conv = _conversion(name, types[0], rt)
+    if conv is not None:
+        return conv.format(ex.value(ctx, args[0]))
+    return None
+
+
+def _conversion(name: str, src: t.Type, dst: t.Type) -> str | None:
+    """Inline template for a conversion that needs no rounding or range decision."""
+    if "_TO_" not in name and not name.startswith("TO_"):
+        return None
+    s, d = base(src), base(dst)
+    if not (isinstance(s, t.Elementary) and isinstance(d, t.Elementary)):
+        return None
+    ws, wd = int_width(s), int_width(d)
+    if s.is_integer and d.is_integer and ws and wd:
+        lo_s, hi_s = s.range or (0, 0)
+        lo_d, hi_d = d.range or (0, 0)
+        if lo_d <= lo_s and hi_s <= hi_d:
+            return "{}"
+        return None
+    if s.is_integer and d.is_real and ws:
+        if d == t.LREAL and ws[0] <= 32:
+            return "float({})"
+        if d == t.REAL and ws[0] <= 16:
+            return "float({})"
+        if d == t.REAL:
+            return F32_ROUND.format("float({})")
+    if s == t.REAL and d == t.LREAL:
+        return "{}"
+    return None
+
+
+# ------------------------------------------------------------------------------ stores
+def store_expr(ctx: Ctx, target: n.Expr, code: str) -> str:
+    """An *expression* that stores ``code`` into ``target`` (used inside call expressions)."""
+    sym = ctx.symbol(target)
+    if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
+        g = ctx.resolve_global(sym)
+        if g.location is None:
+            dest = ctx.read_var(sym)
+            if dest.isidentifier():
+                if sym.key in ctx.block.cached:
+                    ctx.block.assigned.add(sym.key)
+                return f"({dest} := {code})"
+            obj, _, attr = dest.rpartition(".")
+            return f"setattr({obj}, {attr!r}, {code})"
+    if isinstance(target, n.Member):
+        obj = ex.obj_code(ctx, target.base)
+        attr = _member_attr(sym, target)
+        return f"setattr({obj}, {attr!r}, {code})"
+    if isinstance(target, n.Index):
+        lst, off = ex.index_code(ctx, target)
+        return f"{lst}.__setitem__({off}, {code})"
+    raise CodegenError("this output target is not supported inside an expression",
+                       target.span)
+
+
+def _member_attr(sym: object, target: n.Member) -> str:
+    if isinstance(sym, m.VarSymbol):
+        return sym.key
+    if isinstance(sym, (m.ParamSymbol, m.FieldSymbol)):
+        return sym.name.upper()
+    raise CodegenError(f"member .{target.member} cannot be assigned", target.span)
+
+
+def store_stmts(ctx: Ctx, target: n.Expr, code: str) -> list[str]:
+    """Statements storing exact ``code`` (already at the target's type) into ``target``."""
+    sym = ctx.symbol(target)
+    if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
+        return ctx.write_var(sym, code)
+    if isinstance(target, n.Location) and isinstance(sym, m.LocatedSymbol):
+        from stvm.codegen import located
+
+        return located.write(sym.address, sym.type, code, ctx.temp())
+    if isinstance(target, n.Member):
+        obj = ex.obj_code(ctx, target.base)
+        if isinstance(sym, m.StepFlagSymbol):
+            raise CodegenError("a step flag cannot be assigned", target.span)
+        return [f"{obj}.{_member_attr(sym, target)} = {code}"]
+    if isinstance(target, n.Index):
+        lst, off = ex.index_code(ctx, target)
+        return [f"{lst}[{off}] = {code}"]
+    if isinstance(target, n.Deref):
+        ref = ex.obj_code(ctx, target.base)
+        tmp = ctx.temp()
+        mark = ctx.em.mark(f"({tmp} if ({tmp} := {ref}) is not None else _trap_null())",
+                           target.span)
+        return [f"{mark}.set({code})"]
+    if isinstance(target, n.BitAccess):
+        cur = ex.value(ctx, target.base)
+        bit = 1 << target.bit
+        new = f"({cur} | {bit}) if {code} else ({cur} & ~{bit})"
+        return store_stmts(ctx, target.base, new)
+    raise CodegenError(f"cannot assign to {type(target).__name__}", target.span)
+
+
+def convert_for_store(ctx: Ctx, code: str, target_type: t.Type, node: n.Node) -> str:
+    """Checks a store needs beyond the value's own type: subrange bounds, string length."""
+    if isinstance(target_type, t.SubrangeT):
+        return ex.subrange_check(ctx, code, target_type, node)
+    if isinstance(target_type, t.StringT) and target_type.length < 65535:
+        return f"{code}[:{target_type.length}]"
+    return code
+
+
+# ------------------------------------------------------------------------------ FB calls
+def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
+    """The statements of an FB invocation (or of a function called as a statement)."""
+    info = call_info(ctx, stmt)
+    target = info.target
+    if isinstance(target, m.PouInfo) and target.kind == "FUNCTION" or (
+            isinstance(target, m.StdFunction) and target.kind == "FUNCTION"):
+        code, _ = call_with_info(ctx, info, stmt)
+        return [code]
+    inst_expr = info.instance if info.instance is not None else stmt.target
+    inst = ex.obj_code(ctx, inst_expr)
+    lines: list[str] = []
+    if not inst.isidentifier():
+        tmp = ctx.temp()
+        lines.append(f"{tmp} = {inst}")
+        inst = tmp
+    bound = {k.upper(): v for k, v in info.bound.items()}
+    if isinstance(target, m.PouInfo):
+        for p in user_params(target):
+            arg = bound.get(p.key)
+            if arg is not None:
+                lines.append(f"{inst}.{p.key} = {ex.value(ctx, arg)}")
+        lines.append(ctx.em.mark(f"{inst}._body()", stmt.span))
+        outs = {k.upper(): v for k, v in info.outputs.items()}
+        negated = {k.upper() for k in info.negated_outputs}
+        for v in target.variables.values():
+            if v.section == "VAR_OUTPUT" and v.key in outs:
+                src = f"{inst}.{v.key}"
+                if v.key in negated:
+                    src = f"(not {src})"
+                lines += store_stmts(ctx, outs[v.key], src)
+        for v in target.in_outs():
+            if v.key in bound and values.is_scalar(v.type):
+                lines += store_stmts(ctx, bound[v.key], f"{inst}.{v.key}")
+        return lines
+    # a standard FB
+    for pname, arg in info.bound.items():
+        lines.append(f"{inst}.{pname.upper()} = {ex.value(ctx, arg)}")
+    lines.append(ctx.em.mark(f"{inst}.execute(_now)", stmt.span))
+    negated = {k.upper() for k in info.negated_outputs}
+    for pname, tgt in info.outputs.items():
+        src = f"{inst}.{pname.upper()}"
+        if pname.upper() in negated:
+            src = f"(not {src})"
+        lines += store_stmts(ctx, tgt, src)
+    return lines

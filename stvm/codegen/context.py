@@ -1,0 +1,126 @@
+"""The state of generating one POU: where each variable lives, temporaries, bindings.
+
+Where a variable lives, as generated code sees it:
+
+- a FUNCTION's parameters and variables are Python locals;
+- a FUNCTION_BLOCK's or PROGRAM's own variables are attributes of ``self``; inside one code
+  block (the body, one action, one transition) scalars are *cached*: loaded into Python locals
+  in the block's prologue and stored back in its ``finally`` epilogue, because ``self.x`` costs
+  a dictionary-free but still slower attribute access in every use (habit: bind hot state to
+  locals). Aggregates (arrays, structs, FB instances) are cached as references and mutated in
+  place, so they never need storing back. A variable whose ``REF()`` is taken is never cached;
+- globals (VAR_GLOBAL, reached through VAR_EXTERNAL) are attributes of the ``_G`` object;
+- located variables are read and written in the memory image at each use (``located.py``).
+
+Names: IEC names are case-insensitive and the semantic model keys them upper case, so generated
+attributes and locals use the upper-case key (``COUNTER``); those never collide with Python
+keywords or with the generator's own names, which are lower case with a leading underscore.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from stvm.codegen import located
+from stvm.codegen.linemap import Emitter
+from stvm.semantics import model as m
+from stvm.semantics import types as t
+from stvm.source import Span
+
+
+class CodegenError(Exception):
+    """A construct the generator cannot translate (a gap in stvm, reported as S9001)."""
+
+    def __init__(self, message: str, span: Span | None = None) -> None:
+        super().__init__(message)
+        self.span = span
+
+
+@dataclass(slots=True)
+class Block:
+    """One generated Python function: which own variables are cached as locals."""
+
+    cached: set[str] = field(default_factory=set)
+    assigned: set[str] = field(default_factory=set)
+    temps: int = 0
+    loop_depth: int = 0
+
+
+class Ctx:
+    """Generation context of one POU (or of the globals / struct prelude when ``pou`` is None)."""
+
+    def __init__(self, prog: m.CheckedProgram, pou: m.PouInfo | None, em: Emitter,
+                 bindings: dict[str, Any], referenced: set[str] | None = None) -> None:
+        self.prog = prog
+        self.pou = pou
+        self.em = em
+        self.bindings = bindings
+        self.block = Block()
+        self.referenced = referenced or set()  # keys whose REF() is taken (never cached)
+        self.is_function = pou is not None and pou.kind == "FUNCTION"
+
+    # --- side tables --------------------------------------------------------------------------
+    def type_of(self, node: object) -> t.Type:
+        ty = self.prog.expr_type.get(id(node))
+        if ty is None:
+            raise CodegenError(f"no type recorded for {type(node).__name__}",
+                               getattr(node, "span", None))
+        return ty
+
+    def target_type(self, node: object) -> t.Type:
+        """The type the context uses ``node`` at (its coercion, else its own type)."""
+        co = self.prog.coerce.get(id(node))
+        return co if co is not None else self.type_of(node)
+
+    def symbol(self, node: object) -> m.Symbol | None:
+        return self.prog.symbol.get(id(node))
+
+    def bind(self, name: str, value: Any) -> str:
+        """Make ``value`` available to generated code as the global ``name``."""
+        existing = self.bindings.get(name)
+        if existing is not None and existing is not value:
+            raise CodegenError(f"binding {name} defined twice")
+        self.bindings[name] = value
+        return name
+
+    def temp(self) -> str:
+        self.block.temps += 1
+        return f"_t{self.block.temps}"
+
+    # --- variables ----------------------------------------------------------------------------
+    def owns(self, sym: m.VarSymbol) -> bool:
+        return self.pou is not None and sym.owner.upper() == self.pou.key and sym.section not in (
+            "VAR_EXTERNAL", "VAR_GLOBAL")
+
+    def resolve_global(self, sym: m.VarSymbol) -> m.VarSymbol:
+        if sym.section == "VAR_EXTERNAL" and sym.external_of is not None:
+            return sym.external_of
+        return sym
+
+    def read_var(self, sym: m.VarSymbol) -> str:
+        g = self.resolve_global(sym)
+        if g.location is not None:
+            return located.read(g.location, g.type)
+        if self.owns(sym):
+            if self.is_function or sym.key in self.block.cached:
+                return sym.key
+            return f"self.{sym.key}"
+        if g.section in ("VAR_GLOBAL", "VAR_EXTERNAL"):
+            return f"_G.{g.key}"
+        if self.pou is not None and sym.owner.upper() == self.pou.key:
+            return f"self.{sym.key}" if not self.is_function else sym.key
+        raise CodegenError(f"variable {sym.name} of {sym.owner} is not reachable here")
+
+    def write_var(self, sym: m.VarSymbol, value: str) -> list[str]:
+        g = self.resolve_global(sym)
+        if g.location is not None:
+            return located.write(g.location, g.type, value, self.temp())
+        code = self.read_var(sym)
+        if self.owns(sym) and sym.key in self.block.cached:
+            self.block.assigned.add(sym.key)
+        return [f"{code} = {value}"]
+
+    def cacheable(self, sym: m.VarSymbol) -> bool:
+        return (self.owns(sym) and not self.is_function and sym.location is None
+                and sym.key not in self.referenced)

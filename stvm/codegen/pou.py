@@ -1,0 +1,273 @@
+"""POUs: FUNCTIONs to Python functions, FUNCTION_BLOCKs and PROGRAMs to slotted classes.
+
+A FUNCTION_BLOCK or PROGRAM becomes ``class FB_<NAME>`` / ``class P_<NAME>`` with ``__slots__``
+for its variables (upper-case keys), an ``__init__`` that sets the IEC initial values, and a
+``_body`` method. ``_body`` loads the scalars it uses into locals, runs the statements inside
+``try`` and stores the assigned ones back in ``finally`` (so a RETURN, or a fault, leaves the
+instance consistent). R_EDGE/F_EDGE inputs keep their previous raw value in ``_m_<NAME>``.
+An SFC body is delegated to the hook in ``stvm.codegen.sfc_hook``.
+
+STRUCT types become ``class S_<NAME>`` with ``_copy`` (deep copy, for assignment) and ``_set``
+(copy into an existing instance, so cached references stay valid).
+"""
+
+from __future__ import annotations
+
+from stvm.codegen import expr as ex
+from stvm.codegen import stmt, values
+from stvm.codegen.calls import returned_names, user_params
+from stvm.codegen.context import CodegenError, Ctx
+from stvm.semantics import model as m
+from stvm.semantics import types as t
+from stvm.syntax import nodes as n
+
+_INTERNAL = ("VAR_EXTERNAL", "VAR_GLOBAL")
+
+
+# ------------------------------------------------------------------------------ values
+def default_code(ctx: Ctx, ty: t.Type) -> str:
+    """Python source creating the IEC initial value of ``ty``."""
+    scalar = values.default_scalar(ty)
+    if scalar is not None:
+        return values.literal(scalar)
+    b = values.base(ty)
+    if isinstance(b, t.ArrayT):
+        size = values.flat_size(b)
+        el = values.default_scalar(b.element)
+        if el is not None:
+            return f"[{values.literal(el)}] * {size}"
+        return f"[{default_code(ctx, b.element)} for _ in range({size})]"
+    if isinstance(b, t.StructT):
+        return f"S_{_ident(b.name)}()"
+    if isinstance(b, t.FbT):
+        pou = ctx.prog.pous.get(b.name.upper())
+        if pou is not None:
+            return f"FB_{pou.key}()"
+        return f"{std_fb(ctx, b.name)}()"
+    if isinstance(b, t.RefT):
+        return "None"
+    raise CodegenError(f"no initial value for type {ty}")
+
+
+def std_fb(ctx: Ctx, name: str) -> str:
+    import stvm.stdlib as stdlib
+
+    key = f"_fb_{name.upper()}"
+    if key not in ctx.bindings:
+        try:
+            ctx.bind(key, stdlib.block_class(name.upper()))
+        except KeyError as exc:
+            raise CodegenError(f"standard function block {name} has no implementation") from exc
+    return key
+
+
+def _ident(name: str) -> str:
+    return "".join(c if c.isalnum() else "_" for c in name.upper())
+
+
+def initial_code(ctx: Ctx, sym: m.VarSymbol) -> str:
+    """The initial value of ``sym``: its folded initialiser, its initialiser expression, or
+    the type's default."""
+    return value_code(ctx, sym.type, sym.initial)
+
+
+def value_code(ctx: Ctx, ty: t.Type, init: object) -> str:
+    if init is None:
+        return default_code(ctx, ty)
+    b = values.base(ty)
+    if isinstance(init, list) and isinstance(b, t.ArrayT):
+        size = values.flat_size(b)
+        items = [value_code(ctx, b.element, v) for v in init[:size]]
+        rest = size - len(items)
+        if rest <= 0:
+            return f"[{', '.join(items)}]"
+        el = values.default_scalar(b.element)
+        if el is not None:
+            return f"[{', '.join(items)}] + [{values.literal(el)}] * {rest}"
+        return f"[{', '.join(items)}] + [{default_code(ctx, b.element)} for _ in range({rest})]"
+    if isinstance(init, dict):
+        fields = []
+        for key, v in init.items():
+            fty = _member_type(ctx, b, key)
+            fields.append(f"{key.upper()}={value_code(ctx, fty, v)}")
+        return f"_with({default_code(ctx, ty)}, {', '.join(fields)})"
+    if isinstance(init, (bool, int, float, str)):
+        return values.literal(values.convert_scalar(init, ty))
+    if isinstance(init, n.Node):
+        return ex.value(ctx, init)  # type: ignore[arg-type]
+    raise CodegenError(f"unsupported initial value {init!r}")
+
+
+def _member_type(ctx: Ctx, b: t.Type, key: str) -> t.Type:
+    if isinstance(b, t.StructT):
+        ft = b.field(key)
+        if ft is not None:
+            return ft
+    if isinstance(b, t.FbT):
+        pou = ctx.prog.pous.get(b.name.upper())
+        if pou is not None and key.upper() in pou.variables:
+            return pou.variables[key.upper()].type
+        fb = ctx.prog.std_fbs.get(b.name.upper())
+        if fb is not None:
+            p = fb.param(key)
+            if p is not None:
+                el = t.elementary(p.type)
+                if el is not None:
+                    return el
+    raise CodegenError(f"{key} is not a member of {b}")
+
+
+# ------------------------------------------------------------------------------ structs
+def emit_struct(ctx: Ctx, st: t.StructT) -> None:
+    em = ctx.em
+    cls = f"S_{_ident(st.name)}"
+    keys = [f.upper() for f, _ in st.fields]
+    em.line(f"class {cls}:")
+    em.indent += 1
+    em.line(f"__slots__ = {tuple(keys)!r}")
+    em.line("def __init__(self):")
+    em.indent += 1
+    for (_fname, fty), key in zip(st.fields, keys, strict=True):
+        em.line(f"self.{key} = {default_code(ctx, fty)}")
+    if not keys:
+        em.line("pass")
+    em.indent -= 1
+    em.line("def _copy(self):")
+    em.indent += 1
+    em.line(f"c = {cls}.__new__({cls})")
+    for (_, fty), key in zip(st.fields, keys, strict=True):
+        em.line(f"c.{key} = {stmt.copy_code(ctx, f'self.{key}', fty)}")
+    em.line("return c")
+    em.indent -= 1
+    em.line("def _set(self, o):")
+    em.indent += 1
+    for (_, fty), key in zip(st.fields, keys, strict=True):
+        em.line(f"self.{key} = {stmt.copy_code(ctx, f'o.{key}', fty)}")
+    em.line("return None")
+    em.indent -= 1
+    em.line("def __repr__(self):")
+    em.indent += 1
+    em.line(f"return '{st.name}(' + ', '.join(k + '=' + repr(getattr(self, k)) "
+            f"for k in self.__slots__) + ')'")
+    em.indent -= 2
+
+
+# ------------------------------------------------------------------------------ blocks
+def _used_symbols(ctx: Ctx, body: tuple[n.Node, ...]) -> list[m.VarSymbol]:
+    seen: dict[str, m.VarSymbol] = {}
+    for root in body:
+        for node in n.walk(root):
+            if isinstance(node, (n.Name, n.Ident)):
+                sym = ctx.symbol(node)
+                if isinstance(sym, m.VarSymbol) and ctx.cacheable(sym):
+                    seen.setdefault(sym.key, sym)
+    return list(seen.values())
+
+
+def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
+                      edges: list[m.VarSymbol] | None = None, span=None) -> None:
+    """``def <header>:`` with cached locals, the body emitted by ``emit_fn``, and write-back."""
+    em = ctx.em
+    em.line(f"def {header}:", span)
+    em.indent += 1
+    ctx.block = type(ctx.block)()
+    used = _used_symbols(ctx, body)
+    edge_keys = {e.key for e in (edges or [])}
+    for e in edges or []:
+        if e.key not in {u.key for u in used}:
+            used.append(e)
+    ctx.block.cached = {u.key for u in used}
+    prologue_at = len(em._lines)
+    em.line("try:")
+    em.indent += 1
+    emit_fn()
+    em.indent -= 1
+    em.line("finally:")
+    em.indent += 1
+    back = [k for k in sorted(ctx.block.assigned) if k not in edge_keys]
+    scalars = {u.key for u in used if values.is_scalar(u.type)}
+    back = [k for k in back if k in scalars]
+    for k in back:
+        em.line(f"self.{k} = {k}")
+    if not back:
+        em.line("pass")
+    em.indent -= 1
+    prologue: list[tuple[int, str, object]] = []
+    for u in used:
+        if u.key in edge_keys:
+            cond = "_r and not" if (u.edge or "").upper() == "R_EDGE" else "not _r and"
+            prologue.append((em.indent, f"_r = self.{u.key}", None))
+            prologue.append((em.indent, f"{u.key} = {cond} self._m_{u.key}", None))
+            prologue.append((em.indent, f"self._m_{u.key} = _r", None))
+        else:
+            prologue.append((em.indent, f"{u.key} = self.{u.key}", None))
+    em._lines[prologue_at:prologue_at] = prologue  # type: ignore[assignment]
+    em.indent -= 1
+
+
+def emit_instance_class(ctx: Ctx, pou: m.PouInfo) -> None:
+    """A FUNCTION_BLOCK or PROGRAM as a slotted class with ``_body``."""
+    from stvm.codegen import sfc_hook
+
+    em = ctx.em
+    prefix = "FB_" if pou.kind == "FUNCTION_BLOCK" else "P_"
+    own = [v for v in pou.variables.values() if v.section not in _INTERNAL]
+    edges = [v for v in own if v.edge]
+    slots = [v.key for v in own if v.location is None]
+    slots += [f"_m_{v.key}" for v in edges]
+    if pou.sfc is not None:
+        slots.append("_sfc")
+    em.line(f"class {prefix}{pou.key}:", pou.node.span)
+    em.indent += 1
+    em.line(f"__slots__ = {tuple(slots)!r}")
+    em.line(f"_st_name = {pou.name!r}")
+    em.line("def __init__(self):")
+    em.indent += 1
+    for v in own:
+        if v.location is not None:
+            continue
+        em.line(f"self.{v.key} = {initial_code(ctx, v)}", v.node.span if v.node else None)
+    for v in edges:
+        em.line(f"self._m_{v.key} = False")
+    if pou.sfc is not None:
+        em.line(f"self._sfc = {sfc_hook.chart_factory(ctx, pou)}(self)")
+    em.line("return None")
+    em.indent -= 1
+    body: tuple[n.Node, ...] = tuple(pou.node.body)
+
+    def emit_body() -> None:
+        stmt.emit_body(ctx, pou.node.body)
+        if pou.sfc is not None:
+            em.line("self._sfc.scan(_now)", pou.sfc.node.span)
+
+    emit_method_block(ctx, "_body(self)", body, emit_body, edges, pou.node.span)
+    if pou.sfc is not None:
+        sfc_hook.emit_chart_methods(ctx, pou)
+    em.indent -= 1
+
+
+def function_return(ctx: Ctx, pou: m.PouInfo) -> str:
+    result = pou.result.key if pou.result is not None else "None"
+    extra = [v.key for v in returned_names(pou)]
+    if extra:
+        return f"return ({result}, {', '.join(extra)})"
+    return f"return {result}"
+
+
+def emit_function(ctx: Ctx, pou: m.PouInfo) -> None:
+    em = ctx.em
+    params = [p.key for p in user_params(pou)]
+    em.line(f"def F_{pou.key}({', '.join(params)}):", pou.node.span)
+    em.indent += 1
+    for v in pou.variables.values():
+        if v.section in ("VAR_INPUT", "VAR_IN_OUT") or v.section in _INTERNAL:
+            continue
+        em.line(f"{v.key} = {initial_code(ctx, v)}", v.node.span if v.node else None)
+    if pou.result is not None:
+        em.line(f"{pou.result.key} = {default_code(ctx, pou.result.type)}")
+    for p in user_params(pou):
+        if p.section == "VAR_INPUT" and isinstance(p.type, t.StringT):
+            em.line(f"{p.key} = {p.key}[:{p.type.length}]")
+    stmt.emit_body(ctx, pou.node.body)
+    em.line(function_return(ctx, pou))
+    em.indent -= 1

@@ -1,0 +1,136 @@
+"""``stvm.load``: sources to a runnable :class:`Project` (parse, analyze, generate, compile).
+
+A Project is immutable once loaded: it holds the checked program and the compiled code objects.
+``project.start()`` makes a fresh :class:`~stvm.runtime.plc.Plc` (its own memory image and
+instances) each time, so one load can drive many independent simulations.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from stvm.diagnostics import codes
+from stvm.diagnostics.diagnostic import Diagnostic, has_errors
+from stvm.source import NO_SPAN
+
+
+class CompileError(Exception):
+    """The sources have errors; ``diagnostics`` lists them (render with stvm.diagnostics)."""
+
+    def __init__(self, diagnostics: list[Diagnostic]) -> None:
+        errors = [d for d in diagnostics if d.is_error]
+        first = errors[0] if errors else None
+        msg = f"{len(errors)} error(s)" + (f"; first: {first.span}: {first.message}"
+                                           if first else "")
+        super().__init__(msg)
+        self.diagnostics = diagnostics
+
+
+@dataclass(slots=True)
+class Project:
+    """A loaded, checked and compiled set of ST sources."""
+
+    paths: list[str]
+    program: Any  # stvm.semantics.CheckedProgram
+    generated: Any  # stvm.codegen.GeneratedProgram
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    profile: str = "twido"
+    sources: dict[str, str] = field(default_factory=dict)
+
+    def start(self, *, cycle: str | int | None = None, watchdog: str | int | None = None,
+              constants: dict[str, int | float] | None = None,
+              retain: str | os.PathLike[str] | None = None) -> Any:
+        """Cold-start a new PLC. ``cycle``: period of the default task when the sources have
+        no CONFIGURATION (default T#10ms); ``watchdog``: fault F1007 when one scan's
+        execution takes longer (wall clock; default none); ``constants``: %K values;
+        ``retain``: a file written by ``save_retain`` to restore RETAIN variables from."""
+        from stvm.runtime.plc import Plc
+
+        plc = Plc(self, cycle=cycle, watchdog=watchdog, constants=constants)
+        if retain is not None:
+            plc.load_retain(retain)
+        return plc
+
+    def python_source(self) -> str:
+        """The generated Python of every POU (what ``stvm run --emit-python`` prints)."""
+        return str(self.generated.source())
+
+
+def _collect(paths: Iterable[str | os.PathLike[str]]) -> tuple[list[Path], list[Diagnostic]]:
+    files: list[Path] = []
+    diags: list[Diagnostic] = []
+    for p in paths:
+        path = Path(p)
+        if path.is_dir():
+            found = sorted(path.rglob("*.st"))
+            if not found:
+                diags.append(Diagnostic(codes.FILE_NO_SOURCES, NO_SPAN,
+                                        f"{path}: no .st files in this directory"))
+            files.extend(found)
+        elif path.exists():
+            files.append(path)
+        else:
+            diags.append(Diagnostic(codes.FILE_NOT_FOUND, NO_SPAN, f"{path}: no such file"))
+    return files, diags
+
+
+def load(paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]], *,
+         profile: str = "twido") -> Project:
+    """Parse, check and compile ST files (or directories of ``.st`` files).
+
+    Raises :class:`CompileError` with the diagnostics when anything has an error.
+    """
+    if isinstance(paths, (str, os.PathLike)):
+        paths = [paths]
+    files, diags = _collect(paths)
+    if has_errors(diags):
+        raise CompileError(diags)
+    from stvm.syntax import parse_file
+
+    units = []
+    sources: dict[str, str] = {}
+    for f in files:
+        try:
+            result = parse_file(str(f))
+        except OSError as exc:
+            diags.append(Diagnostic(codes.FILE_UNREADABLE, NO_SPAN, f"{f}: {exc.strerror}"))
+            continue
+        diags.extend(result.diagnostics)
+        if result.unit is not None:
+            units.append(result.unit)
+    return _build(units, diags, [str(f) for f in files], profile, sources)
+
+
+def load_source(text: str, path: str = "<string>", *, profile: str = "twido") -> Project:
+    """Like :func:`load` for ST text in memory (tests, notebooks)."""
+    from stvm.syntax import parse
+
+    result = parse(text, path)
+    diags = list(result.diagnostics)
+    units = [result.unit] if result.unit is not None else []
+    return _build(units, diags, [path], profile, {path: text})
+
+
+def _build(units: list[Any], diags: list[Diagnostic], paths: list[str], profile: str,
+           sources: dict[str, str]) -> Project:
+    if has_errors(diags):
+        raise CompileError(diags)
+    from stvm.codegen import CodegenError, generate
+    from stvm.semantics import AnalysisOptions, analyze
+
+    analysis = analyze(units, AnalysisOptions(profile=profile))
+    diags.extend(analysis.diagnostics)
+    if has_errors(diags) or analysis.program is None:
+        raise CompileError(diags)
+    try:
+        generated = generate(analysis.program)
+    except CodegenError as exc:
+        span = exc.span or NO_SPAN
+        diags.append(Diagnostic(codes.INTERNAL_ERROR, span,
+                                f"the execution engine cannot translate this: {exc}"))
+        raise CompileError(diags) from exc
+    return Project(paths, analysis.program, generated, diags, profile, sources)
