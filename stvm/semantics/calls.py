@@ -55,6 +55,8 @@ class CallMixin:
                             f"function {pou.name} returns no value")
                 return t.ERROR
             return pou.return_type
+        if isinstance(sym, VarSymbol):
+            self.tables.used.add(id(sym))
         if isinstance(sym, VarSymbol) and isinstance(t.base_of(self.var_type(sym)), t.FbT) or (
                 pou is not None and pou.kind == "FUNCTION_BLOCK"):
             return self._not_a_function(e, sc, "function block")
@@ -296,6 +298,11 @@ class CallMixin:
                             f"call of {std.name} leaves out " + ", ".join(missing),
                             hint=f"{std.name}(" + ", ".join(
                                 f"{p.name} : {p.type}" for p in ins) + ")")
+                for arg in bound.values():
+                    self.value(arg, sc)
+                for target in outs.values():
+                    self.value(target, sc)
+                return t.ERROR
         # type the arguments, then bind generic families
         arg_types = {name: self.expr(arg, sc) for name, arg in bound.items()}
         groups: dict[str, t.Type | None] = {}

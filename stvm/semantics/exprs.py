@@ -135,7 +135,7 @@ class ExprMixin:
             return expected
         target = t.base_of(expected)
         if isinstance(target, t.EnumT) and isinstance(actual, t.LiteralT):
-            target = t.ERROR  # an integer is not an enum value: fall through to mismatch
+            actual = self._settled(e, actual)  # an integer is not an enum value
         if isinstance(actual, t.LiteralT):
             if t.literal_fits(actual, target):
                 self.settle(e, target)  # type: ignore[arg-type]

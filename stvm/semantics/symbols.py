@@ -50,6 +50,8 @@ class Tables:
     all_globals: dict[str, VarSymbol] = field(default_factory=dict)
     #: VarSymbol of every VarDecl name: id(Ident) -> symbol
     by_ident: dict[int, VarSymbol] = field(default_factory=dict)
+    #: ids of VarSymbols used other than through a Name (a callee named like a variable)
+    used: set[int] = field(default_factory=set)
 
 
 def _dup(diags: list[Diagnostic], what: str, ident: n.Ident, first: n.Node) -> None:

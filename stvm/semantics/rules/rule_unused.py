@@ -13,12 +13,13 @@ variables map I/O, and an FB instance may exist for its side effects only when i
 from __future__ import annotations
 
 from stvm.diagnostics import codes
+from stvm.semantics import types as t
 from stvm.semantics.model import ActionSymbol, VarSymbol
 from stvm.semantics.rules.context import RuleContext
 
 
 def check(ctx: RuleContext) -> None:
-    used: set[int] = set()
+    used: set[int] = set(ctx.tables.used)
     for sym in ctx.program.symbol.values():
         if isinstance(sym, VarSymbol):
             used.add(id(sym))
@@ -30,6 +31,8 @@ def check(ctx: RuleContext) -> None:
         for sym in pou.variables.values():
             if sym.section not in ("VAR", "VAR_TEMP") or sym.location_node is not None:
                 continue
+            if isinstance(sym.type, t.ErrorT):
+                continue  # its declaration already has an error
             if id(sym) not in used and sym.ident is not None:
                 ctx.report(codes.UNUSED_VARIABLE, sym.ident.span,
                            f"variable '{sym.name}' of {pou.name} is never used",
