@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-
-
 from stvm.semantics import AnalysisOptions, analyze
 from stvm.syntax import parse
 

@@ -11,9 +11,9 @@ import re
 from pathlib import Path
 
 import pytest
+from semantics_helpers import check_source
 
 from stvm.diagnostics import ALL_CODES
-from semantics_helpers import check_source
 
 FIXTURES = Path(__file__).parent / "fixtures"
 MARK = re.compile(r"\(\*\s*E:\s*([A-Z0-9 ]+?)\s*\*\)")
