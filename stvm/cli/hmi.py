@@ -1,0 +1,102 @@
+"""``stvm hmi``: the Magelis HMI's functions from the terminal, over the Twido Modbus map.
+
+    stvm hmi [--host H --port P] status | goto X Y Z | pick X Y Z place X Y Z | start | stop | watch
+
+Coordinates are centimetres in the HMI frame (st_src/config.st). ``watch`` refreshes the status
+in place until Ctrl-C (or ``--count`` refreshes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("hmi", help="drive the PLC over Modbus like the seed's HMI",
+                              description=__doc__,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=5020)
+    p.add_argument("--unit", type=int, default=1)
+    p.add_argument("--timeout", type=float, default=2.0)
+    p.add_argument("--interval", type=float, default=0.5, help="watch refresh period (s)")
+    p.add_argument("--count", type=int, default=None, help="watch: stop after N refreshes")
+    p.add_argument("command", nargs="+", metavar="COMMAND",
+                   help="status | goto X Y Z | pick X Y Z place X Y Z | start | stop | watch")
+    p.set_defaults(func=run)
+
+
+def _numbers(words: list[str], n: int, what: str) -> list[float]:
+    if len(words) != n:
+        raise ValueError(f"{what} takes {n} numbers")
+    try:
+        return [float(w) for w in words]
+    except ValueError:
+        raise ValueError(f"{what}: not a number in {' '.join(words)}") from None
+
+
+def run(args: argparse.Namespace) -> int:
+    from stvm.cli import EXIT_OK, EXIT_USAGE, EXIT_USER_ERROR
+    from stvm.modbus.client import HmiClient, HmiError
+
+    cmd, rest = args.command[0].lower(), args.command[1:]
+    try:
+        if cmd == "goto":
+            target = _numbers(rest, 3, "goto")
+        elif cmd == "pick":
+            if len(rest) != 7 or rest[3].lower() != "place":
+                raise ValueError("usage: pick X Y Z place X Y Z")
+            pick, place = _numbers(rest[:3], 3, "pick"), _numbers(rest[4:], 3, "place")
+        elif cmd in ("status", "start", "stop", "watch"):
+            if rest:
+                raise ValueError(f"{cmd} takes no arguments")
+        else:
+            raise ValueError(f"unknown command '{cmd}' (status, goto, pick, start, stop, watch)")
+    except ValueError as exc:
+        print(f"stvm hmi: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    try:
+        with HmiClient(args.host, args.port, unit=args.unit, timeout=args.timeout) as hmi:
+            if cmd == "status":
+                print(hmi.status().render())
+            elif cmd == "goto":
+                hmi.goto(*target)
+                print(f"move to {target} requested")
+            elif cmd == "pick":
+                hmi.pick_place(pick, place)
+                print(f"pick {pick} place {place}: cycle started")
+            elif cmd == "start":
+                hmi.start()
+                print("cycle started")
+            elif cmd == "stop":
+                hmi.stop()
+                print("stop requested")
+            else:
+                _watch(hmi, args.interval, args.count)
+    except HmiError as exc:
+        print(f"stvm hmi: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except (ConnectionError, OSError) as exc:
+        print(f"stvm hmi: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    return EXIT_OK
+
+
+def _watch(hmi: object, interval: float, count: int | None) -> None:
+    tty = sys.stdout.isatty()
+    n = 0
+    try:
+        while count is None or n < count:
+            text = hmi.status().render()  # type: ignore[attr-defined]
+            if tty:
+                sys.stdout.write("\x1b[H\x1b[2J" + text + "\n")
+            else:
+                sys.stdout.write(text + "\n---\n")
+            sys.stdout.flush()
+            n += 1
+            if count is None or n < count:
+                time.sleep(interval)
+    except KeyboardInterrupt:
+        pass
