@@ -354,7 +354,9 @@ def _conversion_list() -> tuple[Conversion, ...]:
     for s, d in (("DT", "DATE"), ("DT", "TOD"), ("DT", "LDT"), ("DT", "LTOD"), ("DT", "LDATE"),
                  ("LDT", "DT"), ("LDT", "DATE"), ("LDT", "TOD"), ("LDT", "LTOD"),
                  ("LDT", "LDATE"), ("TOD", "LTOD"), ("LTOD", "TOD"), ("DATE", "LDATE"),
-                 ("LDATE", "DATE")):
+                 ("LDATE", "DATE"),
+                 # not in the standard (CODESYS has them): a date as the DT of its midnight
+                 ("DATE", "DT"), ("DATE", "LDT"), ("LDATE", "DT"), ("LDATE", "LDT")):
         add(s, d)
     for x in numeric_bit + DURATION_TYPES + DATE_TYPES:  # to and from text (feature 6)
         for st in STRING_TYPES:

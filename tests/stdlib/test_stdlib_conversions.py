@@ -182,3 +182,9 @@ def test_duration_text_when_written_and_read_then_identity(t: str, ns: int) -> N
 def test_date_text_when_written_and_read_then_identity(dt: int) -> None:
     for t, x in (("DT", dt), ("DATE", dt - dt % v.NS_PER_DAY), ("TOD", dt % v.NS_PER_DAY)):
         assert _conv("STRING", t)(_conv(t, "STRING")(x)) == x
+
+
+def test_date_to_dt_when_extension_then_midnight_of_that_date() -> None:
+    d = v.date_value(2012, 6, 1)
+    assert _conv("DATE", "DT")(d) == d and _conv("LDATE", "LDT")(d) == d
+    assert _conv("DT", "DATE")(_conv("DATE", "DT")(d)) == d

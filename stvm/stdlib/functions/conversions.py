@@ -11,7 +11,8 @@ The rules (IEC 61131-3 Table 22; where it is silent, what CODESYS does):
 - TIME to and from a number counts milliseconds (``TIME_TO_DINT(T#1.5s) = 1500``, fraction of a
   millisecond truncated; ``DINT_TO_TIME(20) = T#20ms``); LTIME counts nanoseconds.
 - TIME <-> LTIME, DATE <-> LDATE, TOD <-> LTOD, DT <-> LDT are exact (one ns representation);
-  DT_TO_DATE keeps the date part, DT_TO_TOD the time of day.
+  DT_TO_DATE keeps the date part, DT_TO_TOD the time of day; DATE_TO_DT (an extension, as in
+  CODESYS) is the DT of that date's midnight.
 - to and from STRING/WSTRING: :mod:`stvm.stdlib.text`; WSTRING_TO_STRING turns characters
   above U+00FF into '?'.
 - BCD: ``*_BCD_TO_*`` faults (``range``) on a nibble above 9; ``*_TO_BCD_*`` faults on a value
@@ -87,7 +88,7 @@ def _to_duration(src: str, dst: str) -> Callable[[Any], Any]:
 def _to_date_like(src: str, dst: str) -> Callable[[Any], Any]:
     ks, kd = kind(src), kind(dst)
     day = v.NS_PER_DAY
-    if ks == kd:
+    if ks == kd or (ks == "date" and kd == "dt"):  # a DATE is the DT of its midnight
         return lambda x: x
     if ks == "dt" and kd == "date":
         return lambda x: x - x % day
