@@ -100,7 +100,9 @@ def strip_comments(text: str) -> Stripped:
             line, col = where(start)
             unclosed.append(Unclosed("string", start, line, col, opener))
             pieces.append(text[pos:start])
-            pieces.append(" " * (eol - start))
+            # closed at the end of its line, so the statement around it still parses
+            pieces.append(opener + " " * (eol - start - 2) + opener if eol - start >= 2
+                          else " " * (eol - start))
             pos = cursor = eol
             continue
         if opener == "//":

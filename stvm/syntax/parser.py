@@ -134,6 +134,15 @@ def parse(text: str, path: str = "<string>") -> ParseResult:
         builder.diagnostics = []
         recovery = Recovery(path, stripped.text, parser.terminals, KEYWORDS)
         recovery.suppress_eof = suppress_eof
+        for u in stripped.unclosed:
+            if u.what == "string":
+                # the string is closed at the end of its line; what follows on the next line
+                # is read as the start of a new statement, so its first token may be off
+                eol = stripped.text.find("\n", u.start)
+                nxt = len(text) if eol < 0 else eol + 1
+                while nxt < len(text) and stripped.text[nxt].isspace():
+                    nxt += 1
+                recovery.quiet_zones.append((u.start, nxt + 1))
         unit: nodes.CompilationUnit | None
         try:
             unit = parser.parse(stripped.text, on_error=recovery.on_error)

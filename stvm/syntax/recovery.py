@@ -59,6 +59,12 @@ _REGEX_WORDS = {
 _STATEMENT_STARTS = {"IF", "CASE", "FOR", "WHILE", "REPEAT", "EXIT", "RETURN"}
 _EXPRESSION_STARTS = {"INT", "REAL", "STRING_LIT", "DURATION", "NOT", "LPAR"}
 _OPERATORS = {"PLUS", "STAR", "SLASH", "MOD", "OR", "XOR", "AND", "EQ", "LT"}
+_SFC_STARTS = {"STEP", "INITIAL_STEP", "TRANSITION", "ACTION"}
+_VAR_KINDS = {"VAR", "VAR_INPUT", "VAR_OUTPUT", "VAR_IN_OUT", "VAR_EXTERNAL", "VAR_GLOBAL",
+              "VAR_TEMP"}
+_TOP_STARTS = {"PROGRAM", "FUNCTION", "FUNCTION_BLOCK", "TYPE", "CONFIGURATION"}
+#: Tokens whose absence is worth repairing by inserting them (after reporting the error).
+_INSERTABLE = ("THEN", "DO", "OF", "RPAR", "RSQB")
 _SYNC_TERMINALS = ("EXIT", "END_VAR", "END_TYPE", "END_STRUCT", "END_STEP", "PROGRAM",
                    "END_RESOURCE", "END_CONFIGURATION")
 _TOP_LEVEL = re.compile(
@@ -78,6 +84,8 @@ class Recovery:
         self.handled = 0
         self.gave_up = False
         self.suppress_eof = False
+        #: (start, end) offsets where errors are expected consequences of an earlier one
+        self.quiet_zones: list[tuple[int, int]] = []
         self._masked: str | None = None
         self._line_starts: list[int] | None = None
         self.display: dict[str, str] = {}
@@ -141,17 +149,29 @@ class Recovery:
         return f"'{tok}'"
 
     # -------------------------------------------------------------------- expected words
-    def expected_words(self, accepted: set[str]) -> list[str]:
+    def expected_words(self, accepted: set[str], after_statements: bool = False) -> list[str]:
+        """Display words for ``accepted``, with families folded ("a statement", "a type")."""
         words: list[str] = []
         rest = set(accepted)
-        if "IDENT" in rest and _STATEMENT_STARTS <= rest:
+        if ("IDENT" in rest and _STATEMENT_STARTS <= rest) or after_statements:
             words.append("a statement")
             rest -= _STATEMENT_STARTS | {"IDENT", "LOCATION", "CONTINUE", "SEMI"}
+            rest -= _SFC_STARTS
+        if _TOP_STARTS <= rest:
+            words.append("a declaration (PROGRAM, FUNCTION_BLOCK, FUNCTION, TYPE, "
+                         "CONFIGURATION, VAR_GLOBAL)")
+            rest -= _TOP_STARTS | _VAR_KINDS
+        if {"ARRAY", "STRUCT", "REF_TO"} <= rest:
+            words.append("a type")
+            rest -= {"ARRAY", "STRUCT", "REF_TO", "STRING", "WSTRING", "IDENT", "LPAR"}
+        if {"VAR", "VAR_INPUT", "VAR_TEMP"} <= rest:
+            words.append("VAR...END_VAR")
+            rest -= _VAR_KINDS
         if _EXPRESSION_STARTS <= rest:
             words.append("an expression")
             rest = {t for t in rest if t not in _REGEX_WORDS and t not in (
                 "NOT", "LPAR", "MINUS", "PLUS", "TRUE", "FALSE", "IDENT", "LOCATION")}
-        if _OPERATORS <= rest:
+        if _OPERATORS <= rest or "OR" in rest:  # after LALR reductions only OR may remain
             words.append("an operator")
             rest -= {"PLUS", "MINUS", "STAR", "SLASH", "POW", "MOD", "OR", "OR_ELSE", "XOR",
                      "AND", "AND_THEN", "AMP", "EQ", "NE", "LT", "GT", "LE", "GE"}
@@ -187,7 +207,11 @@ class Recovery:
         stack = state.state_stack
         tok = e.token
         start = tok.start_pos if tok.type != "$END" else len(self.text)
-        quiet = start < self.horizon
+        in_zone = any(a <= start < b for a, b in self.quiet_zones)
+        quiet = start < self.horizon or in_zone
+        if in_zone and start >= self.horizon and tok.type != "$END" and \
+                self._repair(ip, states, stack, tok, silent=True):
+            return True
         if tok.type == "$END":
             if not quiet and not self.suppress_eof:
                 accepted = accepted_terminals(states, stack)
@@ -203,6 +227,11 @@ class Recovery:
             return True
         if not quiet:
             accepted = accepted_terminals(states, stack)
+            # LALR reduces before it sees the error: a body whose statement list was just
+            # closed off still accepted statements one token earlier.
+            after_statements = bool(state.value_stack) and isinstance(
+                state.value_stack[-1], tuple) and "IDENT" not in accepted and any(
+                t.startswith("END_") for t in accepted)
             prev = self._previous_token(start)
             after = f" after {self._describe(prev[0])}" if prev else ""
             hint = None
@@ -211,15 +240,26 @@ class Recovery:
             elif tok.type in self.keywords.values() and "IDENT" in accepted:
                 hint = f"{tok.type} is a reserved word and cannot be used as a name"
             self.report(SYNTAX_UNEXPECTED_TOKEN, self._span(start, tok.end_pos),
-                        f"expected {self.join(self.expected_words(accepted))}{after}, "
-                        f"found {self._found(tok)}", hint)
+                        f"expected {self.join(self.expected_words(accepted, after_statements))}"
+                        f"{after}, found {self._found(tok)}", hint)
+            for missing in _INSERTABLE:
+                if missing in accepted and can_feed(states, stack, [missing, tok.type]):
+                    ip.feed_token(Token.new_borrow_pos(missing, self.display[missing], tok))
+                    ip.feed_token(tok)
+                    return True
         level = self._pop_to_sync(state, states)
         self._set_horizon(start, level)
         if can_feed(states, state.state_stack, [tok.type]):
             ip.feed_token(tok)
         return True
 
-    def _repair(self, ip, states, stack, tok: Token) -> bool:  # noqa: ANN001
+    def _repair(self, ip, states, stack, tok: Token, silent: bool = False) -> bool:  # noqa: ANN001
+        if silent:
+            if can_feed(states, stack, ["SEMI", tok.type]):
+                ip.feed_token(Token.new_borrow_pos("SEMI", ";", tok))
+                ip.feed_token(tok)
+                return True
+            return False
         if tok.type == "EQ" and can_feed(states, stack, ["ASSIGN"]):
             self.report(SYNTAX_EQUALS_FOR_ASSIGN, self._span(tok.start_pos, tok.end_pos),
                         "'=' compares; an assignment is written ':='",
@@ -263,7 +303,7 @@ class Recovery:
 
     def _bad_character(self, e: UnexpectedCharacters) -> bool:
         pos = e.pos_in_stream
-        if pos >= self.horizon:
+        if pos >= self.horizon and not any(a <= pos < b for a, b in self.quiet_zones):
             char = self.text[pos]
             shown = repr(char) if char.isprintable() else f"U+{ord(char):04X}"
             self.report(SYNTAX_UNEXPECTED_CHARACTER, self._span(pos, pos + 1),
