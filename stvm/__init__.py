@@ -7,3 +7,8 @@ SFC, standard library, faults), ``stvm.modbus`` (the Twido register map on the w
 """
 
 __version__ = "0.1.0"
+
+from stvm.project import CompileError, Project, load, load_source  # noqa: E402
+from stvm.runtime.faults import Fault, PlcFault  # noqa: E402
+
+__all__ = ["CompileError", "Fault", "PlcFault", "Project", "__version__", "load", "load_source"]

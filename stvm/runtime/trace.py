@@ -89,8 +89,10 @@ class Trace:
             out[p] = self[p]
         return out
 
-    def rows(self) -> list[tuple[Any, ...]]:
-        return list(zip(self._scans, self._times, *self._data, strict=True))
+    def rows(self, start: int = 0) -> list[tuple[Any, ...]]:
+        """(scan, time_ns, values...) per sample, from sample ``start`` on."""
+        return list(zip(self._scans[start:], self._times[start:],
+                        *(col[start:] for col in self._data), strict=True))
 
     def to_csv(self, path: str | os.PathLike[str]) -> None:
         with open(path, "w", newline="", encoding="utf-8") as fh:
