@@ -1,6 +1,6 @@
 """``stvm hmi``: the Magelis HMI's functions from the terminal, over the Twido Modbus map.
 
-    stvm hmi [--host H --port P] status | goto X Y Z | pick X Y Z place X Y Z | start | stop | watch
+    stvm hmi [--host H --port P] status | goto X Y Z | pick X Y Z place X Y Z [rest X Y Z] | start | stop | watch
 
 Coordinates are centimetres in the HMI frame (st_src/config.st). ``watch`` refreshes the status
 in place until Ctrl-C (or ``--count`` refreshes).
@@ -46,9 +46,11 @@ def run(args: argparse.Namespace) -> int:
         if cmd == "goto":
             target = _numbers(rest, 3, "goto")
         elif cmd == "pick":
-            if len(rest) != 7 or rest[3].lower() != "place":
-                raise ValueError("usage: pick X Y Z place X Y Z")
-            pick, place = _numbers(rest[:3], 3, "pick"), _numbers(rest[4:], 3, "place")
+            if len(rest) not in (7, 11) or rest[3].lower() != "place" or (
+                    len(rest) == 11 and rest[7].lower() != "rest"):
+                raise ValueError("usage: pick X Y Z place X Y Z [rest X Y Z]")
+            pick, place = _numbers(rest[:3], 3, "pick"), _numbers(rest[4:7], 3, "place")
+            home = _numbers(rest[8:], 3, "rest") if len(rest) == 11 else None
         elif cmd in ("status", "start", "stop", "watch"):
             if rest:
                 raise ValueError(f"{cmd} takes no arguments")
@@ -65,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
                 hmi.goto(*target)
                 print(f"move to {target} requested")
             elif cmd == "pick":
-                hmi.pick_place(pick, place)
+                hmi.pick_place(pick, place, home)
                 print(f"pick {pick} place {place}: cycle started")
             elif cmd == "start":
                 hmi.start()

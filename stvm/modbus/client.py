@@ -32,6 +32,7 @@ class HmiMap:
     target: int = 130          # X0, Y0, Z0: %MF130, %MF132, %MF134
     pick: int = 140            # PICK_X..Z %MF140.., PLACE_X..Z %MF146..
     place: int = 146
+    rest: int = 152            # REST_X..Z %MF152..
     start: int = 57            # %M57 START: one pick-and-place cycle
     move: int = 58             # %M58 MOVE_CMD: one move to X0/Y0/Z0
     stop: int = 59             # %M59 STOP
@@ -168,11 +169,17 @@ class HmiClient:
         self.write_reals(self.map.target, (x, y, z))
         self.write_bit(self.map.move, True)
 
-    def pick_place(self, pick: Sequence[float], place: Sequence[float]) -> None:
-        """Set the pick and place points (one write) and start one cycle."""
-        if len(pick) != 3 or len(place) != 3:
-            raise ValueError("pick and place are (x, y, z) each")
-        self.write_reals(self.map.pick, (*pick, *place))
+    def pick_place(self, pick: Sequence[float], place: Sequence[float],
+                   rest: Sequence[float] | None = None) -> None:
+        """Set the pick and place points (and the rest point), in one write, and start one
+        cycle. The points are contiguous in the map, so one FC16 carries them all."""
+        points = [pick, place] + ([] if rest is None else [rest])
+        if any(len(p) != 3 for p in points):
+            raise ValueError("pick, place and rest are (x, y, z) each")
+        if rest is not None and self.map.rest != self.map.place + 6:
+            self.write_reals(self.map.rest, rest)
+            points.pop()
+        self.write_reals(self.map.pick, [v for p in points for v in p])
         self.start()
 
     def start(self) -> None:

@@ -1,0 +1,101 @@
+"""End to end: ``stvm serve`` (the ST controller of st_src/ and the flow plant) in a subprocess,
+driven by the HMI client and ``stvm hmi`` through Modbus TCP on loopback."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from stvm.modbus.client import HmiClient
+
+ROOT = Path(__file__).resolve().parents[2]
+# Points reached by the plant's kinematics at (0, 20, -100), (40, 5, -80) and (20, 10, -90)
+# degrees, in the HMI frame (cm, Y shifted by -9.3 as the seed's PLC does).
+PICK = (45.3, -9.3, 11.5)
+PLACE = (37.5, 22.1, 5.4)
+REST = (43.7, 6.6, 7.1)
+
+
+@pytest.fixture(scope="module")
+def served() -> Iterator[int]:
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "stvm", "serve", str(ROOT / "st_src"), "--tcp", "127.0.0.1:0",
+         "--speed", "20", "--duration", "120"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        m = re.search(r"Modbus TCP on 127\.0\.0\.1:(\d+)", line)
+        if not m:
+            proc.kill()
+            pytest.fail(f"stvm serve did not start: {line}{proc.stderr.read() if proc.stderr else ''}")
+        yield int(m.group(1))
+    finally:
+        proc.terminate()
+        proc.wait(10)
+
+
+def test_hmi_when_pick_and_place_then_cycle_completes_through_the_slave(served: int) -> None:
+    with HmiClient("127.0.0.1", served, timeout=3) as hmi:
+        before = hmi.status()
+        assert before.plc["state"] == "RUN" and before.steps == (0,)
+        hmi.pick_place(PICK, PLACE, REST)
+        phases: list[int] = []
+        deadline = time.monotonic() + 60
+        while True:
+            st = hmi.status()
+            if not phases or phases[-1] != st.phase:
+                phases.append(st.phase)
+            if st.cycles >= before.cycles + 1:
+                break
+            assert st.status < 10, f"target refused or fault: {st.render()}"
+            assert time.monotonic() < deadline, f"no cycle after 60 s: {phases}\n{st.render()}"
+            time.sleep(0.02)
+        assert {2, 3, 4, 5, 6} <= set(phases)  # to pick, close, to place, open, to rest
+        st = hmi.status()
+        assert st.status == 2 and st.fault_code == 0 and st.plc["state"] == "RUN"
+        assert st.plc["scan_count"] > before.plc["scan_count"]
+        # the arm came back to rest: measured angles close to the rest pose (20, 10, -90)
+        assert all(abs(a - d) <= 3.0 for a, d in zip(st.actual_deg, st.desired_deg, strict=True))
+
+
+def test_hmi_cli_when_status_and_bad_usage_then_output_and_exit_codes(served: int) -> None:
+    run = [sys.executable, "-m", "stvm", "hmi", "--port", str(served)]
+    done = subprocess.run(run + ["status"], capture_output=True, text=True, timeout=30, cwd=ROOT)
+    assert done.returncode == 0 and "PLC RUN" in done.stdout and "J3" in done.stdout
+    done = subprocess.run(run + ["--count", "2", "--interval", "0.05", "watch"],
+                          capture_output=True, text=True, timeout=30, cwd=ROOT)
+    assert done.returncode == 0 and done.stdout.count("PLC RUN") == 2
+    done = subprocess.run(run + ["goto", "1", "2"], capture_output=True, text=True, timeout=30)
+    assert done.returncode == 2 and "goto takes 3 numbers" in done.stderr
+    done = subprocess.run(run + ["dance"], capture_output=True, text=True, timeout=30)
+    assert done.returncode == 2 and "unknown command" in done.stderr
+
+
+def test_hmi_when_stop_then_plc_back_to_state0(served: int) -> None:
+    with HmiClient("127.0.0.1", served, timeout=3) as hmi:
+        hmi.goto(*PICK)
+        hmi.wait_for(lambda s: s.phase == 8 or s.status == 1, timeout=20, poll=0.02)
+        hmi.stop()
+        st = hmi.wait_for(lambda s: s.steps == (0,) and s.phase == 0, timeout=20, poll=0.02)
+        assert st.valves == ()
+
+
+def test_hmi_when_no_slave_then_clear_error() -> None:
+    done = subprocess.run([sys.executable, "-m", "stvm", "hmi", "--port", "1", "--timeout",
+                           "0.5", "status"], capture_output=True, text=True, timeout=30, cwd=ROOT)
+    assert done.returncode in (1, 2) and "stvm hmi:" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_serve_when_bad_arguments_then_usage_errors() -> None:
+    for extra, msg in ((["--tcp", "nonsense"], "HOST:PORT"), (["--rtu", "/dev/ttyS0"], "--rtu"),
+                       (["--unit-ids", "1,300"], "0..255"), (["--speed", "0"], "--speed")):
+        done = subprocess.run([sys.executable, "-m", "stvm", "serve", *extra], capture_output=True,
+                              text=True, timeout=30, cwd=ROOT)
+        assert done.returncode == 2 and msg in done.stderr, done.stderr
