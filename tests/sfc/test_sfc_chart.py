@@ -1,0 +1,100 @@
+"""Chart pictures: the graph taken from the AST, DOT text, the built-in layout and renderer."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from stvm.chart import RenderError, active_at, charts_in, graph_of, render, to_dot, write_trace
+from stvm.chart.layout import layout, step_key, transition_key
+from stvm.syntax import parse
+
+FIXTURES = Path(__file__).parent / "fixtures"
+
+
+def branches():
+    unit = parse((FIXTURES / "branches.st").read_text(), "branches.st").unit
+    name, sfc = charts_in(unit)["MAIN"]
+    return graph_of(name, sfc)
+
+
+def test_graph_when_parsed_then_steps_transitions_and_texts_are_taken_from_source() -> None:
+    g = branches()
+    assert [s.name for s in g.steps] == ["S0", "L1", "L2", "R1", "R2", "END1"]
+    assert g.step("s0").initial and g.step("S0").actions == ("P Init",)
+    assert g.step("R1").actions == ("L T#2s Pump",)
+    t0 = g.transitions[0]
+    assert (t0.sources, t0.targets, t0.label) == (("S0",), ("L1", "R1"), "T0: go AND NOT b")
+    assert g.transitions[3].label == "[1] NOT a"
+
+
+def test_graph_when_transition_names_undeclared_step_then_it_is_listed() -> None:
+    unit = parse("PROGRAM P\nINITIAL_STEP A: END_STEP\n"
+                 "TRANSITION FROM A TO Ghost := TRUE; END_TRANSITION\nEND_PROGRAM\n").unit
+    name, sfc = charts_in(unit)["P"]
+    assert graph_of(name, sfc).undeclared == ("Ghost",)
+
+
+def test_dot_when_rendered_then_marks_initial_step_branches_and_active_steps() -> None:
+    text = to_dot(branches(), active=["l1"])
+    assert text.startswith('digraph "Main" {') and text.rstrip().endswith("}")
+    assert '"step:S0" [shape=box, label="S0", width=1.1, peripheries=2];' in text
+    assert 'xlabel="T0: go AND NOT b"' in text
+    assert '"fork:0"' in text and '"join:4"' in text  # simultaneous divergence / convergence
+    assert '"step:L1" [shape=box, label="L1", width=1.1, style=filled' in text
+    assert '"step:L2" [shape=box, label="L2", width=1.1];' in text
+
+
+def test_layout_when_chart_has_loops_then_forward_edges_go_down_and_boxes_do_not_overlap() -> None:
+    lay = layout(branches())
+    back = {(e.source, e.target) for e in lay.edges if e.back}
+    assert back == {(transition_key(5), step_key("S0")), (transition_key(3), step_key("R1"))}
+    for e in lay.edges:
+        if not e.back:
+            assert lay.boxes[e.target].rank > lay.boxes[e.source].rank
+    by_rank: dict[int, list] = {}
+    for b in lay.boxes.values():
+        by_rank.setdefault(b.rank, []).append(b)
+    for boxes in by_rank.values():
+        boxes.sort(key=lambda b: b.x)
+        for a, b in zip(boxes, boxes[1:], strict=False):
+            assert a.x + a.w / 2 + a.right < b.x - b.w / 2
+
+
+def test_render_when_svg_then_valid_xml_with_step_names_and_repeatable(tmp_path: Path) -> None:
+    first, second = tmp_path / "a.svg", tmp_path / "b.svg"
+    render(branches(), first, active=["R2"])
+    render(branches(), second, active=["R2"])
+    assert first.read_bytes() == second.read_bytes()
+    texts = {el.text for el in ET.parse(first).iter() if el.tag.endswith("text")}
+    assert {"S0", "L1", "END1", "T0: go AND NOT b"} <= texts
+
+
+def test_render_when_png_then_png_file_written(tmp_path: Path) -> None:
+    out = tmp_path / "c.png"
+    render(branches(), out)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_render_when_unknown_format_or_engine_then_render_error(tmp_path: Path) -> None:
+    with pytest.raises(RenderError, match="format"):
+        render(branches(), tmp_path / "x.gif")
+    with pytest.raises(RenderError, match="engine"):
+        render(branches(), tmp_path / "x.svg", engine="paint")
+
+
+def test_trace_when_active_column_then_steps_at_requested_scan(tmp_path: Path) -> None:
+    path = tmp_path / "t.csv"
+    write_trace(path, [(1, 0, ["S0"]), (2, 150, ["L1", "R1"]), (3, 300, ["L2", "R1"])])
+    steps = [s.name for s in branches().steps]
+    assert active_at(path, steps, scan=2) == {"L1", "R1"}
+    assert active_at(path, steps) == {"L2", "R1"}
+
+
+def test_trace_when_step_flag_columns_then_true_flags_are_active(tmp_path: Path) -> None:
+    path = tmp_path / "v.csv"
+    path.write_text("time,Main.S0.X,Main.L1.X,Main.R1.X\n0,TRUE,FALSE,FALSE\n150,0,1,1\n")
+    assert active_at(path, ["S0", "L1", "R1"], scan=2) == {"L1", "R1"}
+    assert active_at(path, ["S0", "L1", "R1"], scan=1) == {"S0"}
