@@ -158,16 +158,18 @@ def round_to_int(x: float) -> int:
     IEC 61131-3 2nd ed. Table 22 note b: REAL_TO_INT(2.5) = 2, REAL_TO_INT(-1.5) = -2. NaN and
     infinities convert to 0 (the standard leaves them undefined; a PLC must not stop on them).
     """
-    if x != x or x in (math.inf, -math.inf):
+    try:
+        return round(x)
+    except (ValueError, OverflowError):  # NaN, +-inf: cheaper to catch than to test first
         return 0
-    return round(x)
 
 
 def trunc_to_int(x: float) -> int:
     """Truncation toward zero (TRUNC); NaN and infinities give 0, as :func:`round_to_int`."""
-    if x != x or x in (math.inf, -math.inf):
+    try:
+        return math.trunc(x)
+    except (ValueError, OverflowError):
         return 0
-    return math.trunc(x)
 
 
 # ------------------------------------------------------------------------ bit strings

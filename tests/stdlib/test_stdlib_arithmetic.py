@@ -134,3 +134,10 @@ def test_impl_when_types_unsupported_then_key_error() -> None:
         impl("MOD", ["REAL", "REAL"])
     with pytest.raises(KeyError):
         impl("NO_SUCH_FUNCTION", ["INT"])
+
+
+def test_extensions_when_word_arithmetic_or_many_durations_then_supported() -> None:
+    assert impl("ADD", ["WORD", "WORD"])(0xFFFF, 2) == 1
+    assert impl("SUB", ["BYTE", "BYTE"])(0, 1) == 255
+    assert impl("DIV", ["WORD", "WORD"])(7, 2) == 3
+    assert impl("ADD", ["TIME"] * 3)(S, S, S) == 3 * S

@@ -4,6 +4,8 @@ Integers wrap to their width (wrapping once at the end equals wrapping after eve
 2**n). REAL rounds to binary32 after every binary operation, so ``ADD(a, b, c)`` is
 ``(a + b) + c`` in float32 exactly as numpy.float32 computes it. A zero divisor faults.
 Durations are ns; multiplying or dividing by a real rounds to the nearest ns (ties to even).
+Two extensions beyond the table: arithmetic on BYTE..LWORD (as unsigned integers of that width,
+as Twido and CODESYS allow; the portable subset forbids it) and ADD of three or more durations.
 """
 
 from __future__ import annotations
@@ -36,6 +38,8 @@ def _fold(op: str, args: list[str], wrap_each: str | None) -> str:
 def _numeric(name: str, t: str, n: int) -> Callable[..., Any]:
     args = params(n)
     k = kind(t)
+    if k == "bits":  # arithmetic on BYTE..LWORD is an extension (Twido, CODESYS): as unsigned
+        k = "int"
     if name in _OPS:
         op = _OPS[name]
         if k == "int":
@@ -113,6 +117,10 @@ def build(name: str, arg_types: Sequence[str]) -> Callable[..., Any]:
     if base != name:  # ADD_TIME, SUB_DT_DT, MUL_LTIME...
         return _time_op(base, *arg_types)
     ka = kind(arg_types[0])
+    if name == "ADD" and len(arg_types) > 2 and all(t in ("TIME", "LTIME") for t in arg_types):
+        return compile_function("ADD_TIME_N", params(len(arg_types)),
+                                "return wrap_time(" + " + ".join(params(len(arg_types))) + ")",
+                                _ENV)
     if ka in ("duration", "tod", "date", "dt"):
         if len(arg_types) != 2:
             raise KeyError(f"{name}{tuple(arg_types)}: durations take two inputs")
