@@ -257,7 +257,7 @@ def elementary(name: str) -> Elementary | None:
 # Direct implicit widenings (IEC 61131-3 ed. 3, table 11); the closure is taken below.
 _WIDEN_STEP: dict[str, tuple[str, ...]] = {
     "SINT": ("INT", "REAL"), "INT": ("DINT", "REAL"), "DINT": ("LINT", "LREAL"), "LINT": (),
-    "USINT": ("UINT", "INT"), "UINT": ("UDINT", "DINT"), "UDINT": ("ULINT", "LINT"),
+    "USINT": ("UINT", "INT"), "UINT": ("UDINT", "DINT", "REAL"), "UDINT": ("ULINT", "LINT", "LREAL"),
     "ULINT": (),
     "REAL": ("LREAL",), "LREAL": (),
     "BYTE": ("WORD",), "WORD": ("DWORD",), "DWORD": ("LWORD",), "LWORD": (),
