@@ -10,8 +10,9 @@ be torn by a scan, and a read could mix two scans. So only the host thread touch
   :class:`~stvm.runtime.memory.MemorySnapshot`; reads see one scan's image, never a mix;
 - the host also writes the status block (state, scan counter, scan times, overruns, fault).
 
-When the PLC is waiting for its next period, a queued write wakes the host, which applies it at
-once (it is still between scans), so a write's reply does not wait a whole 150 ms period.
+When the PLC is waiting for its next period (no scan holds the image lock), a write is applied
+at once on the caller's thread, so its reply does not wait a 150 ms period nor a thread switch;
+while a scan runs, the write is queued and the host applies it right after that scan.
 
 The host runs whatever :class:`ScanTarget` it is given: the real ``stvm.runtime.plc.Plc`` wrapped
 with a plant (``stvm.cli.serve``), or a plain Python scan function over a real MemoryImage
@@ -78,6 +79,7 @@ class ScanHost:
         self.fault: Any = None  # a stvm.runtime.faults.Fault, or an exception when not a PlcFault
         self._pending: deque[tuple[Sequence[StoreWrite], Future[None]]] = deque()
         self._cond = threading.Condition()
+        self._busy = threading.Lock()  # held while a scan or a drain touches the image
         self._thread: threading.Thread | None = None
         self._closing = False
         self._want_run = True
@@ -97,9 +99,16 @@ class ScanHost:
         fut: Future[None] = Future()
         with self._cond:
             self._pending.append((writes, fut))
-            self._cond.notify()
-        if self._thread is None:  # not started: apply now, on the caller's thread
-            self._drain()
+        if self._busy.acquire(blocking=False):
+            # Between scans right now: apply on the caller's thread, no hand-off to the host
+            # thread (whose wake-up can cost a GIL switch interval, 5 ms).
+            try:
+                self._drain()
+            finally:
+                self._busy.release()
+        else:  # a scan is running: the host applies it right after
+            with self._cond:
+                self._cond.notify()
         return fut
 
     # --- lifecycle -------------------------------------------------------------------------
@@ -118,7 +127,8 @@ class ScanHost:
         if self._thread is not None:
             self._thread.join(timeout)
             self._thread = None
-        self._drain()
+        with self._busy:
+            self._drain()
 
     def run_plc(self) -> None:
         """STOP -> RUN (a FAULT is cleared by a run command, as a PLC's "Run" after a halt)."""
@@ -151,8 +161,9 @@ class ScanHost:
         if self._thread is not None:
             raise RuntimeError("step() drives a host whose thread is not started")
         for _ in range(n):
-            self._drain()
-            self._scan_once()
+            with self._busy:
+                self._drain()
+                self._scan_once()
 
     def _scan_once(self) -> None:
         t0 = time.perf_counter_ns()
@@ -180,19 +191,20 @@ class ScanHost:
                     self._cond.wait(None if self.state != STATE_RUN else wait)
                 if self._closing:
                     return
-            self._drain()
-            if self._published_state != self.state:  # RUN/STOP switched: show it at once
-                self._publish()
-            now = time.monotonic()
-            if self.state == STATE_RUN and now >= next_tick:
-                self._scan_once()
-                next_tick += self.period_s
-                if time.monotonic() > next_tick:  # the scan (or the host) overran its period
-                    self.overruns += 1
-                    next_tick = time.monotonic() + self.period_s
+            with self._busy:
+                self._drain()
+                if self._published_state != self.state:  # RUN/STOP switched: show it at once
                     self._publish()
-            elif self.state != STATE_RUN:
-                next_tick = time.monotonic()
+                now = time.monotonic()
+                if self.state == STATE_RUN and now >= next_tick:
+                    self._scan_once()
+                    next_tick += self.period_s
+                    if time.monotonic() > next_tick:  # the scan (or the host) overran its period
+                        self.overruns += 1
+                        next_tick = time.monotonic() + self.period_s
+                        self._publish()
+                elif self.state != STATE_RUN:
+                    next_tick = time.monotonic()
 
     def _drain(self) -> None:
         """Apply every queued request, each whole, then publish once."""

@@ -116,8 +116,13 @@ class _Connection(asyncio.Protocol):
             else:
                 reply = P.handle(request, server.rmap, server.host.snapshot)
             if isinstance(reply, P.WriteRequest):
-                self.waiting = True
                 fut = server.host.submit(reply.writes)
+                if fut.done():  # applied at once (no scan was running)
+                    ok = fut.exception() is None
+                    out.append(_adu(header, unit, reply.reply if ok else P.exception(
+                        request[0], P.SERVER_DEVICE_FAILURE)))
+                    continue
+                self.waiting = True
                 loop = asyncio.get_running_loop()
                 pending = (header, unit, reply.reply, request[0])
                 fut.add_done_callback(
