@@ -13,6 +13,7 @@ Split by construct: ``expr.py``, ``stmt.py``, ``calls.py``, ``pou.py``, ``locate
 
 from __future__ import annotations
 
+import ctypes
 import struct
 from dataclasses import dataclass, field
 from types import CodeType
@@ -60,6 +61,7 @@ def static_bindings() -> dict[str, Any]:
 
     f32, hh, f64, h4 = (struct.Struct(f) for f in ("<f", "<HH", "<d", "<HHHH"))
     return {
+        "_c_f32": ctypes.c_float,  # REAL rounding: C's double->float cast (overflow -> inf)
         "_f32p": f32.pack, "_f32u": f32.unpack,
         "_hh_p": hh.pack, "_hh_f": f32.unpack, "_f_p": f32.pack, "_f_hh": hh.unpack,
         "_h4_p": h4.pack, "_h4_d": f64.unpack, "_d_p": f64.pack, "_d_h4": h4.unpack,

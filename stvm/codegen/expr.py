@@ -6,7 +6,8 @@ Every function here reads the semantic side tables (``expr_type``, ``coerce``, `
 reduced to its width yet (see ``values.py``). :func:`value` always returns exact code at the
 type the context uses.
 
-REAL arithmetic rounds every operation to binary32 (``_f32u(_f32p(a + b))[0]``), so ``a * b + c``
+REAL arithmetic rounds every operation to binary32 (``_c_f32(a + b).value``: the C cast from
+double to float rounds to nearest-even and overflows to inf, where ``struct.pack("f")`` raises), so ``a * b + c``
 equals the same computation in ``numpy.float32``; LREAL is plain Python float arithmetic.
 Integer ``/`` truncates toward zero: ``int(a / b)`` is exact for operands of up to 32 bits (the
 quotient's distance to the next integer is far above the float's resolution); 64-bit operands

@@ -18,7 +18,7 @@ import math
 
 from stvm.semantics import types as t
 
-F32_ROUND = "_f32u(_f32p({}))[0]"
+F32_ROUND = "_c_f32({}).value"
 
 
 def base(ty: t.Type) -> t.Type:
