@@ -20,6 +20,14 @@ from stvm.syntax import literals as lit
 from stvm.syntax import nodes as n
 
 _BINOPS = {"&": "AND"}
+#: Terminal name -> IEC precedence level (higher binds tighter), from nodes.BINARY_PRECEDENCE.
+_OP_TERMINALS = {
+    "OR": "OR", "OR_ELSE": "OR_ELSE", "XOR": "XOR", "AND": "AND", "AMP": "AND",
+    "AND_THEN": "AND_THEN", "EQ": "=", "NE": "<>", "LT": "<", "GT": ">", "LE": "<=", "GE": ">=",
+    "PLUS": "+", "MINUS": "-", "STAR": "*", "SLASH": "/", "MOD": "MOD", "POW": "**",
+}
+_LEVEL = {op: i for i, ops in enumerate(n.BINARY_PRECEDENCE) for op in ops}
+_PREC = {term: _LEVEL[op] for term, op in _OP_TERMINALS.items()}
 _TASK_PARAMS = ("INTERVAL", "SINGLE", "PRIORITY")
 
 
@@ -346,10 +354,31 @@ class Builder:
         return n.Empty(span=self.span(c[0]))
 
     # -------------------------------------------------------------------- expressions
-    def binop(self, c: list) -> n.Binary:
-        left, op, right = c
+    def expr(self, c: list) -> n.Expr:
+        """``[operand, op, operand, op, ...]`` -> a Binary tree, by precedence climbing."""
+        operands = [c[0]]
+        ops: list[Token] = []
+        for i in range(1, len(c), 2):
+            op = c[i]
+            level = _PREC[op.type]
+            while ops:
+                top = _PREC[ops[-1].type]
+                if top > level or (top == level and op.type != "POW"):
+                    self._reduce(operands, ops.pop())
+                else:
+                    break
+            ops.append(op)
+            operands.append(c[i + 1])
+        while ops:
+            self._reduce(operands, ops.pop())
+        return operands[0]
+
+    def _reduce(self, operands: list, op: Token) -> None:
+        right = operands.pop()
+        left = operands.pop()
         text = op.upper()
-        return n.Binary(_BINOPS.get(text, text), left, right, span=self.span(left, right))
+        operands.append(n.Binary(_BINOPS.get(text, text), left, right,
+                                 span=self.span(left, right)))
 
     def unop(self, c: list) -> n.Unary:
         op, operand = c
