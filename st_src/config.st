@@ -8,7 +8,7 @@
 
    Program order inside the task is the order of the PROGRAM instances below:
    Acquire (potentiometers -> angles), Cycle (pick-and-place SFC), Graph (the seed's 22-state
-   SFC), Drive (kinematics, PID, valves), Status (HMI words). *)
+   SFC), Drive (kinematics, PID, valves), HmiStatus (HMI words). *)
 CONFIGURATION Manipulator
     VAR_GLOBAL
         (* discrete outputs: relay outputs of the TWDLCDE40DRF base controller *)
@@ -31,15 +31,15 @@ CONFIGURATION Manipulator
         X0 AT %MD130 : REAL;            (* target of a single move, HMI frame, cm *)
         Y0 AT %MD132 : REAL;
         Z0 AT %MD134 : REAL;
-        PICK_X AT %MD140 : REAL := 43.0;
-        PICK_Y AT %MD142 : REAL := -9.3;
-        PICK_Z AT %MD144 : REAL := 17.0;
-        PLACE_X AT %MD146 : REAL := 25.0;
+        PICK_X AT %MD140 : REAL := 42.0;
+        PICK_Y AT %MD142 : REAL := -9.0;
+        PICK_Z AT %MD144 : REAL := 12.0;
+        PLACE_X AT %MD146 : REAL := 22.0;
         PLACE_Y AT %MD148 : REAL := 30.0;
-        PLACE_Z AT %MD150 : REAL := 35.0;
-        REST_X AT %MD152 : REAL := 37.0;
-        REST_Y AT %MD154 : REAL := 3.0;
-        REST_Z AT %MD156 : REAL := 35.0;
+        PLACE_Z AT %MD150 : REAL := 15.0;
+        REST_X AT %MD152 : REAL := 40.0;
+        REST_Y AT %MD154 : REAL := 5.0;
+        REST_Z AT %MD156 : REAL := 12.0;
         START AT %MX57 : BOOL;          (* request: run one pick-and-place cycle *)
         MOVE_CMD AT %MX58 : BOOL;       (* request: single move to X0/Y0/Z0 *)
         STOP AT %MX59 : BOOL;           (* request: stop, every valve off, back to STATE0 *)
@@ -49,8 +49,8 @@ CONFIGURATION Manipulator
         Z1_DIS AT %MW22 : INT;          (* PID 0 setpoint, degrees *)
         Z2_DIS AT %MW30 : INT;          (* PID 1 setpoint *)
         Z3_ACT AT %MW39 : INT;          (* PID 2 measure, |theta3| *)
-        STATUS AT %MW60 : INT;          (* see docs/controller.md: 0 idle, 1 busy, 2 done, ... *)
-        FAULT_CODE AT %MW61 : INT;      (* 0 none, 100+j: joint j did not reach its setpoint *)
+        CTRL_STATUS AT %MW60 : INT;          (* see docs/controller.md: 0 idle, 1 busy, 2 done, ... *)
+        FAULT_CODE AT %MW61 : INT;      (* 0 none, 100+j: joint j stalled with its valves open *)
         PHASE AT %MW62 : INT;           (* pick-and-place step, 0 idle .. 8 single move *)
         CYCLES AT %MW63 : INT;          (* completed pick-and-place cycles *)
         PID1_OUT AT %MW76 : INT;        (* PID 1 output, AO counts *)
@@ -87,6 +87,6 @@ CONFIGURATION Manipulator
         PROGRAM CycleInst WITH Periodic : Cycle;
         PROGRAM GraphInst WITH Periodic : Graph;
         PROGRAM DriveInst WITH Periodic : Drive;
-        PROGRAM StatusInst WITH Periodic : Status;
+        PROGRAM StatusInst WITH Periodic : HmiStatus;
     END_RESOURCE
 END_CONFIGURATION

@@ -6,10 +6,11 @@
    its move step without opening anything, which is the seed's "error(1) = 0" skip), and the
    proportional valve carries the PID output of the joint that moves, 0 otherwise.
 
-   Status codes written to STATUS when a target is refused: 10 * point + reason, point 1 pick,
+   Status codes written to CTRL_STATUS when a target is refused: 10 * point + reason, point 1 pick,
    2 place, 3 rest, 4 the single-move target X0/Y0/Z0; reason 1 outside the workspace, 2 outside
-   the joint limits. A joint that has not reached its setpoint after MOVE_TIMEOUT latches
-   FAULT_CODE = 100 + joint and the graph returns to STATE0. *)
+   the joint limits. A joint whose valves are open but whose reading has not changed for
+   STALL_TIME latches FAULT_CODE = 100 + joint; the graph and the cycle then return to their
+   initial steps. *)
 PROGRAM Drive
     VAR_EXTERNAL
         DCV_J1_CCW, DCV_J1_CW, DCV_J2_CCW, DCV_J2_CW, DCV_J3_CCW, DCV_J3_CW : BOOL;
@@ -20,22 +21,24 @@ PROGRAM Drive
         Z1_ACT, Z1_DIS, Z2_ACT, Z2_DIS, Z3_ACT, Z3_DIS : INT;
         Z_DIS1, Z_DIS2, Z_DIS3 : REAL;
         PID0_OUT, PID1_OUT, PID2_OUT : INT;
-        STATUS, FAULT_CODE : INT;
+        CTRL_STATUS, FAULT_CODE : INT;
         ST1, ST2, ST3, ST4, ST5, ST6, ST8, ST9, ST10, ST11, ST12, ST13 : BOOL;
         ST15, ST16, ST17, ST18, ST19, ST20 : BOOL;
         PH_CHECK, PH_PICK, PH_PLACE, PH_REST, PH_MOVE : BOOL;
         GRIP_CMD, FAULT_ACTIVE, CHECK_OK, CHECK_DONE, TARGET_OK, TARGET_REFUSED : BOOL;
     END_VAR
     VAR CONSTANT
-        MOVE_TIMEOUT : TIME := T#40s;
+        STALL_TIME : TIME := T#10s;
     END_VAR
     VAR
         ik : InverseKinematics;
         pid0, pid1, pid2 : TwidoPid;
-        joint_timer : TON;
+        stall_timer : TON;
         refuse : INT;
         joint : INT;
         last_joint : INT;
+        act : INT;
+        last_act : INT;
         open1, open2, open3 : BOOL;
     END_VAR
 
@@ -58,25 +61,25 @@ PROGRAM Drive
     IF PH_CHECK AND NOT CHECK_DONE THEN
         refuse := 0;
         ik(X := PICK_X, Y := PICK_Y, Z := PICK_Z);
-        IF ik.STATUS <> 0 THEN
-            refuse := 10 + ik.STATUS;
+        IF ik.CODE <> 0 THEN
+            refuse := 10 + ik.CODE;
         ELSE
             ik(X := PLACE_X, Y := PLACE_Y, Z := PLACE_Z);
-            IF ik.STATUS <> 0 THEN
-                refuse := 20 + ik.STATUS;
+            IF ik.CODE <> 0 THEN
+                refuse := 20 + ik.CODE;
             ELSE
                 ik(X := REST_X, Y := REST_Y, Z := REST_Z);
-                IF ik.STATUS <> 0 THEN
-                    refuse := 30 + ik.STATUS;
+                IF ik.CODE <> 0 THEN
+                    refuse := 30 + ik.CODE;
                 END_IF;
             END_IF;
         END_IF;
         CHECK_OK := refuse = 0;
         CHECK_DONE := TRUE;
         IF CHECK_OK THEN
-            STATUS := 1;
+            CTRL_STATUS := 1;
         ELSE
-            STATUS := refuse;
+            CTRL_STATUS := refuse;
         END_IF;
     ELSIF NOT PH_CHECK THEN
         CHECK_DONE := FALSE;
@@ -85,7 +88,7 @@ PROGRAM Drive
     (* STATE1: solve the move target; the graph reads TARGET_OK in the next scan *)
     IF ST1 THEN
         ik(X := X0, Y := Y0, Z := Z0);
-        TARGET_OK := ik.STATUS = 0;
+        TARGET_OK := ik.CODE = 0;
         TARGET_REFUSED := NOT TARGET_OK;
         IF TARGET_OK THEN
             Z_DIS1 := ik.THETA1;
@@ -94,9 +97,9 @@ PROGRAM Drive
             Z1_DIS := REAL_TO_INT(Z_DIS1);
             Z2_DIS := REAL_TO_INT(Z_DIS2);
             Z3_DIS := REAL_TO_INT(Z_DIS3);
-            STATUS := 1;
+            CTRL_STATUS := 1;
         ELSE
-            STATUS := 40 + ik.STATUS;
+            CTRL_STATUS := 40 + ik.CODE;
         END_IF;
     ELSE
         TARGET_REFUSED := FALSE;
@@ -135,19 +138,24 @@ PROGRAM Drive
     END_IF;
     GRIPPER := GRIP_CMD;
 
-    (* supervision: the joint being positioned must get there within MOVE_TIMEOUT *)
-    IF ST2 OR ST3 OR ST4 OR ST5 OR ST6 THEN
+    (* supervision: a joint whose valves are open must keep moving; a reading that has not
+       changed for STALL_TIME (a jammed joint, a hard stop, no pressure) latches a fault *)
+    IF open1 THEN
         joint := 1;
-    ELSIF ST8 OR ST9 OR ST10 OR ST11 OR ST12 OR ST13 THEN
+        act := Z1_ACT;
+    ELSIF open2 THEN
         joint := 2;
-    ELSIF ST15 OR ST16 OR ST17 OR ST18 OR ST19 OR ST20 THEN
+        act := Z2_ACT;
+    ELSIF open3 THEN
         joint := 3;
+        act := Z3_ACT;
     ELSE
         joint := 0;
     END_IF;
-    joint_timer(IN := joint <> 0 AND joint = last_joint, PT := MOVE_TIMEOUT);
+    stall_timer(IN := joint <> 0 AND joint = last_joint AND act = last_act, PT := STALL_TIME);
     last_joint := joint;
-    IF joint_timer.Q THEN
+    last_act := act;
+    IF stall_timer.Q THEN
         FAULT_ACTIVE := TRUE;
         FAULT_CODE := 100 + joint;
     END_IF;

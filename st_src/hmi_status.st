@@ -16,14 +16,14 @@ FUNCTION FlagBit : WORD
     END_IF;
 END_FUNCTION
 
-PROGRAM Status
+PROGRAM HmiStatus
     VAR_EXTERNAL
         ST0, ST1, ST2, ST3, ST4, ST5, ST6, ST7, ST8, ST9, ST10 : BOOL;
         ST11, ST12, ST13, ST14, ST15, ST16, ST17, ST18, ST19, ST20, ST21 : BOOL;
         PH_CHECK, PH_PICK, PH_CLOSE, PH_PLACE, PH_OPEN, PH_REST, PH_DONE, PH_MOVE : BOOL;
         STATES_0_15, STATES_16_21 : WORD;
         START, MOVE_CMD, STOP, FAULT_ACTIVE : BOOL;
-        STATUS, PHASE, CYCLES : INT;
+        CTRL_STATUS, PHASE, CYCLES : INT;
     END_VAR
     STATES_0_15 := FlagBit(ST0, 0) OR FlagBit(ST1, 1) OR FlagBit(ST2, 2) OR FlagBit(ST3, 3)
         OR FlagBit(ST4, 4) OR FlagBit(ST5, 5) OR FlagBit(ST6, 6) OR FlagBit(ST7, 7)
@@ -52,16 +52,16 @@ PROGRAM Status
     END_IF;
     IF PH_DONE THEN
         CYCLES := CYCLES + 1;
-        STATUS := 2;
+        CTRL_STATUS := 2;
     END_IF;
     IF STOP THEN
-        STATUS := 50;
+        CTRL_STATUS := 50;
     END_IF;
     IF FAULT_ACTIVE THEN
-        STATUS := 60;
+        CTRL_STATUS := 60;
     END_IF;
     IF ST21 AND PH_MOVE THEN
-        STATUS := 2;
+        CTRL_STATUS := 2;
     END_IF;
     START := FALSE;
     MOVE_CMD := FALSE;

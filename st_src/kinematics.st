@@ -44,7 +44,7 @@ FUNCTION_BLOCK InverseKinematics
         THETA1 : REAL;      (* joint angles, degrees *)
         THETA2 : REAL;
         THETA3 : REAL;
-        STATUS : INT;       (* 0 reachable, 1 outside the workspace, 2 outside the joint limits *)
+        CODE : INT;         (* 0 reachable, 1 outside the workspace, 2 outside the joint limits *)
     END_VAR
     VAR CONSTANT
         D1 : REAL := 27.235;        (* shoulder height, cm (%KF233 in m) *)
@@ -71,7 +71,7 @@ FUNCTION_BLOCK InverseKinematics
     yb := Y + Y_OFFSET;
     rt := SQRT(xb * xb + yb * yb);
     IF rt <= G_L THEN
-        STATUS := 1;    (* the gripper cannot point radially at the target *)
+        CODE := 1;    (* the gripper cannot point radially at the target *)
         RETURN;
     END_IF;
     xc := xb - G_L * xb / rt;
@@ -80,7 +80,7 @@ FUNCTION_BLOCK InverseKinematics
     s := Z - D1;
     d := (r * r + s * s - A2 * A2 - A3 * A3) / (2.0 * A2 * A3);
     IF d > 1.0 OR d < -1.0 THEN
-        STATUS := 1;
+        CODE := 1;
         RETURN;
     END_IF;
     c3 := d;
@@ -90,8 +90,8 @@ FUNCTION_BLOCK InverseKinematics
     THETA2 := (ArcTan2(Y := s, X := r) - ArcTan2(Y := A3 * s3, X := A2 + A3 * c3)) * RAD_TO_DEG_K;
     IF THETA1 < J1_MIN OR THETA1 > J1_MAX OR THETA2 < J2_MIN OR THETA2 > J2_MAX
             OR THETA3 < J3_MIN OR THETA3 > J3_MAX THEN
-        STATUS := 2;
+        CODE := 2;
     ELSE
-        STATUS := 0;
+        CODE := 0;
     END_IF;
 END_FUNCTION_BLOCK

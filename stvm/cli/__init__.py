@@ -20,7 +20,7 @@ EXIT_USAGE = 2
 EXIT_INTERNAL = 3
 
 # Listed explicitly and in help order; a module that is not written yet is simply not listed.
-SUBCOMMANDS: list[str] = ["check", "fmt", "run", "serve", "hmi", "chart"]
+SUBCOMMANDS: list[str] = ["check", "fmt", "run", "sim", "serve", "hmi", "chart"]
 
 
 def build_parser() -> argparse.ArgumentParser:
