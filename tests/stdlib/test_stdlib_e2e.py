@@ -71,7 +71,7 @@ def test_ctu_when_driven_from_st_then_counts_rising_edges() -> None:
 @pytest.mark.parametrize(("body", "code"), [
     ("x := MUX(k, a, a, a);", "F1005"),
     ("x := DIV(a, z);", "F1001"),
-    ("x := MOD(a, z);", "F1001"),
+    ("x := a MOD z;", "F1001"),  # the operator; codegen inlines values.mod_int
 ])
 def test_function_error_when_raised_in_st_then_plc_fault_with_location(body: str,
                                                                        code: str) -> None:
