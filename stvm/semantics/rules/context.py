@@ -3,6 +3,7 @@ already flattened into node lists (walked once, shared by all rules)."""
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -31,11 +32,47 @@ class RuleContext:
         return list(self.program.pous.values())
 
 
+_FIELDS: dict[type, tuple[str, ...]] = {}
+
+
+def fast_walk(node: n.Node, out: list[n.Node]) -> list[n.Node]:
+    """Append ``node`` and every node below it to ``out``, parents before children (the order
+    of ``nodes.walk``), with the field names of each node class looked up once."""
+    stack = [node]
+    pop = stack.pop
+    append = out.append
+    fields_of = _FIELDS
+    while stack:
+        cur = pop()
+        append(cur)
+        cls = type(cur)
+        names = fields_of.get(cls)
+        if names is None:
+            names = fields_of[cls] = tuple(
+                f.name for f in dataclasses.fields(cur) if f.name != "span")
+        children: list[n.Node] = []
+        for name in names:
+            value = getattr(cur, name)
+            if isinstance(value, n.Node):
+                children.append(value)
+            elif isinstance(value, tuple):
+                children.extend(v for v in value if isinstance(v, n.Node))
+        if children:
+            children.reverse()
+            stack.extend(children)
+    return out
+
+
 def build_context(program: CheckedProgram, tables: Tables, options: AnalysisOptions,
                   diags: list[Diagnostic]) -> RuleContext:
     ctx = RuleContext(program, tables, options, diags)
+    pou_ids = {id(p.node): p.key for p in program.pous.values()}
     for unit in program.units:
-        ctx.all_nodes.extend(n.walk(unit))
-    for pou in program.pous.values():
-        ctx.pou_nodes[pou.key] = list(n.walk(pou.node))
+        ctx.all_nodes.append(unit)
+        for el in unit.elements:
+            nodes = fast_walk(el, [])
+            key = pou_ids.get(id(el))
+            if key is not None and key not in ctx.pou_nodes:
+                ctx.pou_nodes[key] = nodes
+            ctx.all_nodes.extend(nodes)
     return ctx

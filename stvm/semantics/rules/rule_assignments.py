@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from stvm.diagnostics import codes
 from stvm.semantics.model import LocatedSymbol, ParamSymbol, PouInfo, VarSymbol
-from stvm.semantics.rules.context import RuleContext
+from stvm.semantics.rules.context import RuleContext, fast_walk
 from stvm.syntax import nodes as n
 
 
@@ -64,30 +64,40 @@ def _check_write(ctx: RuleContext, pou: PouInfo, target: n.Expr, loops: list[obj
                    f"{rsym.node.text} is read-only (an input or a %K constant)")
 
 
-def _walk(ctx: RuleContext, pou: PouInfo, body: tuple[n.Stmt, ...], loops: list[object]
-          ) -> None:
+def _writes_through_call(ctx: RuleContext, node: n.Call) -> bool:
+    info = ctx.program.call.get(id(node))
+    if info is None:
+        return False
+    if info.outputs:
+        return True
+    return isinstance(info.target, PouInfo) and bool(info.target.in_outs())
+
+
+def _walk(ctx: RuleContext, pou: PouInfo, body: tuple[n.Stmt, ...], loops: list[object],
+          scan_exprs: bool = True) -> None:
     for s in body:
         if isinstance(s, n.Assign):
             _check_write(ctx, pou, s.target, loops)
         elif isinstance(s, n.CallStmt):
             _check_call(ctx, pou, s, loops)
         elif isinstance(s, n.If):
-            _walk(ctx, pou, s.then_body, loops)
+            _walk(ctx, pou, s.then_body, loops, scan_exprs)
             for b in s.elsifs:
-                _walk(ctx, pou, b.body, loops)
+                _walk(ctx, pou, b.body, loops, scan_exprs)
             if s.else_body:
-                _walk(ctx, pou, s.else_body, loops)
+                _walk(ctx, pou, s.else_body, loops, scan_exprs)
         elif isinstance(s, n.Case):
             for br in s.branches:
-                _walk(ctx, pou, br.body, loops)
+                _walk(ctx, pou, br.body, loops, scan_exprs)
             if s.else_body:
-                _walk(ctx, pou, s.else_body, loops)
+                _walk(ctx, pou, s.else_body, loops, scan_exprs)
         elif isinstance(s, n.For):
             var = ctx.program.symbol.get(id(s.variable))
-            _walk(ctx, pou, s.body, loops + ([var] if var is not None else []))
+            _walk(ctx, pou, s.body, loops + ([var] if var is not None else []), scan_exprs)
         elif isinstance(s, (n.While, n.Repeat)):
-            _walk(ctx, pou, s.body, loops)
-    _check_calls_in_exprs(ctx, pou, body, loops)
+            _walk(ctx, pou, s.body, loops, scan_exprs)
+    if scan_exprs:
+        _check_calls_in_exprs(ctx, pou, body, loops)
 
 
 def _check_call(ctx: RuleContext, pou: PouInfo, s: n.CallStmt | n.Call,
@@ -111,16 +121,19 @@ def _check_calls_in_exprs(ctx: RuleContext, pou: PouInfo, body: tuple[n.Stmt, ..
             for child in n.iter_children(s):
                 if not isinstance(child, (n.Assign, n.CallStmt, n.If, n.For, n.While,
                                           n.Repeat, n.Case, n.ElsIf, n.CaseBranch)):
-                    for node in n.walk(child):
+                    for node in fast_walk(child, []):
                         if isinstance(node, n.Call):
                             _check_call(ctx, pou, node, loops)
 
 
 def check(ctx: RuleContext) -> None:
     for pou in ctx.pous():
-        _walk(ctx, pou, pou.node.body, [])
+        # calls inside expressions that write (outputs, in-outs) are rare: look only if any
+        scan = any(isinstance(x, n.Call) and _writes_through_call(ctx, x)
+                   for x in ctx.pou_nodes.get(pou.key, ()))
+        _walk(ctx, pou, pou.node.body, [], scan)
         if pou.sfc is not None:
             for action in pou.sfc.node.actions:
-                _walk(ctx, pou, action.body, [])
+                _walk(ctx, pou, action.body, [], scan)
             for tr in pou.sfc.node.transitions:
-                _walk(ctx, pou, tr.body, [])
+                _walk(ctx, pou, tr.body, [], scan)
