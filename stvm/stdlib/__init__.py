@@ -5,6 +5,7 @@
 - :mod:`stvm.stdlib.values`: the exact value semantics (wrap, float32 rounding, division...).
 - :func:`impl`: the Python callable for one standard function at concrete argument types, bound
   once at compile time so that the generated code does no dispatch per call.
+- :func:`fold`: the same implementations for constant folding (no fault at compile time).
 - :func:`block_class`: the Python class of a standard FB (``stvm.stdlib.blocks``).
 - :class:`IecRuntimeError`: the one exception an implementation raises (the engine's fault).
 
@@ -27,7 +28,7 @@ from stvm.stdlib.signatures import (
 
 __all__ = [
     "FUNCTIONS", "FUNCTION_BLOCKS", "IecRuntimeError", "block_class", "conversion_functions",
-    "function", "function_block", "impl",
+    "fold", "function", "function_block", "impl",
 ]
 
 
@@ -43,6 +44,24 @@ def impl(name: str, arg_types: Sequence[str], result_type: str | None = None
     from stvm.stdlib.functions import lookup
 
     return lookup(name.upper(), tuple(t.upper() for t in arg_types), result_type)
+
+
+def fold(name: str, arg_types: Sequence[str], args: Sequence[Any]) -> tuple[bool, Any]:
+    """Evaluate a standard function at compile time, exactly as the run time would.
+
+    Returns ``(True, value)``, or ``(False, None)`` when there is no implementation for these
+    types or the call would fault at run time (the fault must then happen at run time, where it
+    has a scan and a location). Constant folding that uses this agrees with the generated code by
+    construction (``TIME_TO_DINT(T#1.5s)`` is 1500 in both).
+    """
+    try:
+        f = impl(name, arg_types)
+    except KeyError:
+        return False, None
+    try:
+        return True, f(*args)
+    except IecRuntimeError:
+        return False, None
 
 
 def block_class(name: str) -> type:

@@ -118,3 +118,12 @@ def test_signatures_when_imported_cold_then_no_numpy_and_fast() -> None:
             "dt = time.perf_counter() - t; assert 'numpy' not in sys.modules; print(dt)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert float(out.stdout) < 0.2
+
+
+def test_fold_when_constant_call_then_runtime_value_or_not_foldable() -> None:
+    from stvm.stdlib import fold
+
+    assert fold("TIME_TO_DINT", ["TIME"], [1_500_000_000]) == (True, 1500)
+    assert fold("ADD", ["INT", "INT"], [32767, 1]) == (True, -32768)
+    assert fold("DIV", ["INT", "INT"], [1, 0]) == (False, None)
+    assert fold("ADD", ["STRING", "STRING"], ["a", "b"]) == (False, None)
