@@ -140,6 +140,34 @@ def _referenced(prog: m.CheckedProgram, pou: m.PouInfo) -> set[str]:
     return keys
 
 
+def _all_addresses(prog: m.CheckedProgram) -> list[tuple[int, Any]]:
+    """(identity, Address) of every located declaration and direct address use."""
+    out: list[tuple[int, Any]] = []
+    for pou in prog.pous.values():
+        for v in pou.variables.values():
+            if v.location is not None:
+                out.append((id(v), v.location))
+    for v in all_globals(prog).values():
+        if v.location is not None:
+            out.append((id(v), v.location))
+    for sym in prog.symbol.values():
+        if isinstance(sym, m.LocatedSymbol) and sym.address is not None:
+            out.append((id(sym), sym.address))
+    return out
+
+
+def _located_cacheable(prog: m.CheckedProgram, pou: m.PouInfo,
+                       addresses: list[tuple[int, Any]]) -> set[str]:
+    """Own located variables of ``pou`` whose address nothing else in the program overlaps."""
+    ok: set[str] = set()
+    for v in pou.variables.values():
+        if v.location is None or v.section in ("VAR_EXTERNAL", "VAR_GLOBAL"):
+            continue
+        if not any(ident != id(v) and v.location.overlaps(a) for ident, a in addresses):
+            ok.add(v.key)
+    return ok
+
+
 def generate(prog: m.CheckedProgram) -> GeneratedProgram:
     """Generate and compile the whole program. Raises :class:`CodegenError` for a construct
     the engine does not support (never for a program semantics accepted, ideally)."""
@@ -168,9 +196,11 @@ def generate(prog: m.CheckedProgram) -> GeneratedProgram:
     em.indent -= 2
     out.units.append(_compile("<globals>", em))
 
+    addresses = _all_addresses(prog)
     for pou in prog.pous.values():
         em = Emitter(f"<stvm:{pou.name}>", pou.name)
         ctx = Ctx(prog, pou, em, out.bindings, _referenced(prog, pou))
+        ctx.located_ok = _located_cacheable(prog, pou, addresses)
         if pou.kind == "FUNCTION":
             pg.emit_function(ctx, pou)
         else:

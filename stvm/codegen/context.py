@@ -45,6 +45,9 @@ class Block:
     assigned: set[str] = field(default_factory=set)
     temps: int = 0
     loop_depth: int = 0
+    #: FOR control variables (cached local names) whose value is known to stay in lo..hi
+    #: while the loop body runs: their index checks are provably redundant
+    known_ranges: dict[str, tuple[int, int]] = field(default_factory=dict)
 
 
 class Ctx:
@@ -59,6 +62,9 @@ class Ctx:
         self.block = Block()
         self.referenced = referenced or set()  # keys whose REF() is taken (never cached)
         self.is_function = pou is not None and pou.kind == "FUNCTION"
+        #: own located variables that no other address of the program overlaps: a block with
+        #: no user-POU call may keep them in a local and store them back at its end
+        self.located_ok: set[str] = set()
 
     # --- side tables --------------------------------------------------------------------------
     def type_of(self, node: object) -> t.Type:
@@ -99,6 +105,8 @@ class Ctx:
         return sym
 
     def read_var(self, sym: m.VarSymbol) -> str:
+        if sym.key in self.block.cached and self.owns(sym) and not self.is_function:
+            return sym.key
         g = self.resolve_global(sym)
         if g.location is not None:
             return located.read(g.location, g.type)
@@ -114,13 +122,16 @@ class Ctx:
 
     def write_var(self, sym: m.VarSymbol, value: str) -> list[str]:
         g = self.resolve_global(sym)
-        if g.location is not None:
+        if g.location is not None and sym.key not in self.block.cached:
             return located.write(g.location, g.type, value, self.temp())
         code = self.read_var(sym)
         if self.owns(sym) and sym.key in self.block.cached:
             self.block.assigned.add(sym.key)
         return [f"{code} = {value}"]
 
-    def cacheable(self, sym: m.VarSymbol) -> bool:
-        return (self.owns(sym) and not self.is_function and sym.location is None
-                and sym.key not in self.referenced)
+    def cacheable(self, sym: m.VarSymbol, located_too: bool = False) -> bool:
+        if not self.owns(sym) or self.is_function or sym.key in self.referenced:
+            return False
+        if sym.location is not None:
+            return located_too and sym.key in self.located_ok
+        return True

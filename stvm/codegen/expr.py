@@ -181,6 +181,10 @@ def index_code(ctx: Ctx, e: n.Index) -> tuple[str, str]:
             parts.append(str((const - lo) * s))
             continue
         code = value(ctx, ie)
+        known = ctx.block.known_ranges.get(code)
+        if known is not None and lo <= known[0] and known[1] <= hi:
+            parts.append(f"({code} - {lo})" if s == 1 else f"({code} - {lo}) * {s}")
+            continue
         if code.isidentifier():
             chk = (f"({code} - {lo} if {lo} <= {code} <= {hi} "
                    f"else _trap_index({code}, {lo}, {hi}))")
@@ -279,6 +283,10 @@ def arith(ctx: Ctx, op: str, ty: t.Type, operands: list[n.Expr], e: n.Node
         return ctx.em.mark(f"_div_int({left}, {right})", e.span), not w[1]
     if op == "MOD":
         left, right = value(ctx, operands[0]), value(ctx, operands[1])
+        const = ctx.prog.constant.get(id(operands[1]))
+        if (left.isidentifier() and isinstance(const, int) and not isinstance(const, bool)
+                and const > 0):
+            return f"({left} % {right} if {left} >= 0 else -(-{left} % {right}))", True
         return ctx.em.mark(f"_mod_int({left}, {right})", e.span), True
     if op == "**":
         args = [ctx.target_type(o) for o in operands]

@@ -14,7 +14,7 @@ STRUCT types become ``class S_<NAME>`` with ``_copy`` (deep copy, for assignment
 from __future__ import annotations
 
 from stvm.codegen import expr as ex
-from stvm.codegen import stmt, values
+from stvm.codegen import located, stmt, values
 from stvm.codegen.calls import returned_names, user_params
 from stvm.codegen.context import CodegenError, Ctx
 from stvm.semantics import model as m
@@ -153,13 +153,24 @@ def emit_struct(ctx: Ctx, st: t.StructT) -> None:
 
 
 # ------------------------------------------------------------------------------ blocks
+def _calls_user_pou(ctx: Ctx, body: tuple[n.Node, ...]) -> bool:
+    for root in body:
+        for node in n.walk(root):
+            if isinstance(node, (n.Call, n.CallStmt)):
+                info = ctx.prog.call.get(id(node))
+                if info is not None and isinstance(info.target, m.PouInfo):
+                    return True
+    return False
+
+
 def _used_symbols(ctx: Ctx, body: tuple[n.Node, ...]) -> list[m.VarSymbol]:
     seen: dict[str, m.VarSymbol] = {}
+    located_too = bool(ctx.located_ok) and not _calls_user_pou(ctx, body)
     for root in body:
         for node in n.walk(root):
             if isinstance(node, (n.Name, n.Ident)):
                 sym = ctx.symbol(node)
-                if isinstance(sym, m.VarSymbol) and ctx.cacheable(sym):
+                if isinstance(sym, m.VarSymbol) and ctx.cacheable(sym, located_too):
                     seen.setdefault(sym.key, sym)
     return list(seen.values())
 
@@ -187,8 +198,14 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
     back = [k for k in sorted(ctx.block.assigned) if k not in edge_keys]
     scalars = {u.key for u in used if values.is_scalar(u.type)}
     back = [k for k in back if k in scalars]
+    by_key = {u.key: u for u in used}
     for k in back:
-        em.line(f"self.{k} = {k}")
+        loc = by_key[k].location
+        if loc is not None:
+            for line in located.write(loc, by_key[k].type, k, "_w"):
+                em.line(line)
+        else:
+            em.line(f"self.{k} = {k}")
     if not back:
         em.line("pass")
     em.indent -= 1
@@ -199,6 +216,8 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
             prologue.append((em.indent, f"_r = self.{u.key}", None))
             prologue.append((em.indent, f"{u.key} = {cond} self._m_{u.key}", None))
             prologue.append((em.indent, f"self._m_{u.key} = _r", None))
+        elif u.location is not None:
+            prologue.append((em.indent, f"{u.key} = {located.read(u.location, u.type)}", None))
         else:
             prologue.append((em.indent, f"{u.key} = self.{u.key}", None))
     em._lines[prologue_at:prologue_at] = prologue  # type: ignore[assignment]

@@ -156,7 +156,16 @@ def _for(ctx: Ctx, s: n.For) -> None:
     else:
         _lines(ctx, ctx.write_var(sym, loopvar), s.span)
     ctx.block.loop_depth += 1
+    c_start = ctx.prog.constant.get(id(s.start))
+    c_end = ctx.prog.constant.get(id(s.end))
+    known = None
+    if direct and isinstance(c_start, int) and isinstance(c_end, int) and isinstance(
+            const_step, int) and const_step:
+        known = (min(c_start, c_end), max(c_start, c_end))
+        ctx.block.known_ranges[loopvar] = known
     emit_body(ctx, s.body)
+    if known is not None:
+        ctx.block.known_ranges.pop(loopvar, None)
     ctx.block.loop_depth -= 1
     ctx.em.indent -= 1
     ctx.em.line("else:")
