@@ -23,6 +23,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--tcp", default="127.0.0.1:5020", metavar="HOST:PORT",
                    help="Modbus TCP address (default 127.0.0.1:5020; port 0 picks one)")
     p.add_argument("--rtu", metavar="PORT", help="also serve Modbus RTU on a serial port")
+    p.add_argument("--rtu-line", default="19200,8E1", metavar="BAUD,8P S",
+                   help="RTU line settings (default 19200,8E1 as the seed; a pty needs 8N1)")
+    p.add_argument("--rtu-unit", type=int, default=1, help="RTU slave address (default 1)")
     p.add_argument("--unit-ids", metavar="IDS",
                    help="answer only these unit ids over TCP, e.g. 1,255 (default: every id)")
     p.add_argument("--write-protect", metavar="FILE",
@@ -52,12 +55,14 @@ def run(args: argparse.Namespace) -> int:
             raise ValueError("unit ids are 0..255")
         if args.speed <= 0:
             raise ValueError("--speed must be positive")
+        baud_text, _, frame = args.rtu_line.partition(",")
+        if not baud_text.isdigit() or len(frame) != 3 or frame[0] != "8" or \
+                frame[1].upper() not in "NEO" or frame[2] not in "12":
+            raise ValueError(f"--rtu-line wants e.g. 19200,8E1, got '{args.rtu_line}'")
+        if not 1 <= args.rtu_unit <= 247:
+            raise ValueError("--rtu-unit is 1..247")
     except ValueError as exc:
         print(f"stvm serve: {exc}", file=sys.stderr)
-        return EXIT_USAGE
-    if args.rtu:
-        print("stvm serve: --rtu is not available in this build (no RTU transport: pyserial is "
-              "not a dependency); use --tcp", file=sys.stderr)
         return EXIT_USAGE
 
     import stvm.project as project_mod
@@ -93,6 +98,24 @@ def run(args: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"stvm serve: cannot listen on {host_addr}:{port}: {exc.strerror}", file=sys.stderr)
         return EXIT_USAGE
+    if args.rtu:
+        import asyncio
+
+        from stvm.modbus.rtu import RtuServer
+
+        rtu = RtuServer(host, rmap, unit=args.rtu_unit, baud=int(baud_text))
+
+        async def start_rtu() -> None:
+            rtu.start(args.rtu, parity=frame[1], stopbits=int(frame[2]), baud=int(baud_text))
+
+        try:
+            asyncio.run_coroutine_threadsafe(start_rtu(), thread.loop).result(10)
+        except (OSError, ValueError) as exc:
+            print(f"stvm serve: RTU on {args.rtu}: {exc}", file=sys.stderr)
+            thread.stop()
+            return EXIT_USAGE
+        print(f"stvm serve: Modbus RTU on {args.rtu} {args.rtu_line} slave {args.rtu_unit}",
+              flush=True)
     if host_addr not in ("127.0.0.1", "localhost", "::1"):
         print(f"stvm serve: warning: listening on {host_addr}, not loopback", file=sys.stderr)
     host.start()

@@ -94,8 +94,41 @@ def test_hmi_when_no_slave_then_clear_error() -> None:
 
 
 def test_serve_when_bad_arguments_then_usage_errors() -> None:
-    for extra, msg in ((["--tcp", "nonsense"], "HOST:PORT"), (["--rtu", "/dev/ttyS0"], "--rtu"),
+    for extra, msg in ((["--tcp", "nonsense"], "HOST:PORT"), (["--rtu", "/nonexistent/tty"], "RTU on"),
+                       (["--rtu-line", "19200,9E1"], "--rtu-line"),
                        (["--unit-ids", "1,300"], "0..255"), (["--speed", "0"], "--speed")):
         done = subprocess.run([sys.executable, "-m", "stvm", "serve", *extra], capture_output=True,
                               text=True, timeout=30, cwd=ROOT)
         assert done.returncode == 2 and msg in done.stderr, done.stderr
+
+
+def test_serve_when_rtu_on_a_pty_then_answers_as_slave_1() -> None:
+    import os
+    import select
+    import struct
+    import tty
+
+    from stvm.modbus.rtu import with_crc
+
+    master, slave = os.openpty()
+    tty.setraw(master)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "stvm", "serve", str(ROOT / "st_src"), "--tcp", "127.0.0.1:0",
+         "--rtu", os.ttyname(slave), "--rtu-line", "19200,8N1", "--duration", "60"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    try:
+        assert proc.stdout is not None
+        lines = [proc.stdout.readline(), proc.stdout.readline()]
+        assert any("Modbus RTU on" in line for line in lines), lines
+        os.write(master, with_crc(struct.pack(">BBHH", 1, 3, 2980, 1)))  # PLC state word
+        reply = b""
+        deadline = time.monotonic() + 5
+        while len(reply) < 7 and time.monotonic() < deadline:
+            if select.select([master], [], [], 0.05)[0]:
+                reply += os.read(master, 64)
+        assert reply == with_crc(bytes((1, 3, 2, 0, 1)))  # RUN
+    finally:
+        proc.terminate()
+        proc.wait(10)
+        os.close(master)
+        os.close(slave)
