@@ -324,7 +324,34 @@ def std_impl(ctx: Ctx, name: str, arg_types: list[t.Type]) -> str:
 def _call(ctx: Ctx, e: n.Call) -> tuple[str, bool]:
     from stvm.codegen import calls
 
+    if e.callee.upper() == "REF" and id(e) not in ctx.prog.call and len(e.args) == 1:
+        return ref_code(ctx, e.args[0].value), True  # type: ignore[union-attr]
     return calls.function_call_expr(ctx, e)
+
+
+def ref_code(ctx: Ctx, target: n.Expr) -> str:
+    """``REF(target)``: an attribute or list-slot reference (see ``stvm.runtime.refs``)."""
+    sym = ctx.symbol(target)
+    if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
+        g = ctx.resolve_global(sym)
+        if g.location is not None:
+            raise CodegenError("REF of a located variable is not supported", target.span)
+        if ctx.is_function and ctx.owns(sym):
+            raise CodegenError("REF of a FUNCTION's own variable would dangle after the call",
+                               target.span)
+        dest = ctx.read_var(sym)
+        obj, _, attr = dest.rpartition(".")
+        if not obj:
+            raise CodegenError(f"cannot take REF({sym.name}) here", target.span)
+        return f"_AttrRef({obj}, {attr!r})"
+    if isinstance(target, n.Index):
+        lst, off = index_code(ctx, target)
+        return f"_ItemRef({lst}, {off})"
+    if isinstance(target, n.Member):
+        obj = obj_code(ctx, target.base)
+        attr = sym.key if isinstance(sym, m.VarSymbol) else getattr(sym, "name", "").upper()
+        return f"_AttrRef({obj}, {attr!r})"
+    raise CodegenError("REF needs a variable", target.span)
 
 
 _DISPATCH = {

@@ -208,3 +208,9 @@ END_PROGRAM
 """
     plc = run_st(src, scans=2)
     assert plc["Main.m"] == 2
+
+
+def test_ref_when_taken_of_variable_and_element_then_deref_reads_and_writes_them():
+    plc = run_st(program("r := REF(x); y := r^; r^ := 9; r := REF(a[2]); r^ := 7;",
+                         "r : REF_TO INT; x : INT := 4; y : INT; a : ARRAY[1..3] OF INT;"))
+    assert (plc["Main.x"], plc["Main.y"], plc["Main.a"]) == (9, 4, [0, 7, 0])
