@@ -151,6 +151,13 @@ def _columns(binding: IoBinding) -> list[str]:
     return cols
 
 
+def write_points(memory: Any, pick: Point | None = None, place: Point | None = None,
+                 rest: Point | None = None) -> None:
+    """Write the cycle's points into the HMI fields, the defaults for those not given."""
+    for key, p in (("pick", pick), ("place", place), ("rest", rest)):
+        _write_point(memory, HMI[key], DEFAULT_POINTS[key] if p is None else p)
+
+
 def _write_point(memory: Any, addrs: Sequence[str], p: Point) -> None:
     for a, v in zip(addrs, p, strict=True):
         memory[a] = float(v)
@@ -180,9 +187,7 @@ def run(setup: SimSetup, project: Any = None,
     # the first scan activates the initial steps only (no transition is tested), and the
     # controller clears HMI requests at the end of every scan: issue commands after it
     loop.step()
-    for key in ("pick", "place", "rest"):
-        p = getattr(setup, key)
-        _write_point(mem, HMI[key], DEFAULT_POINTS[key] if p is None else p)
+    write_points(mem, setup.pick, setup.place, setup.rest)
     if setup.command == "move":
         if setup.target is None:
             raise ValueError("command 'move' needs a target")
