@@ -98,3 +98,19 @@ def test_trace_when_step_flag_columns_then_true_flags_are_active(tmp_path: Path)
     path.write_text("time,Main.S0.X,Main.L1.X,Main.R1.X\n0,TRUE,FALSE,FALSE\n150,0,1,1\n")
     assert active_at(path, ["S0", "L1", "R1"], scan=2) == {"L1", "R1"}
     assert active_at(path, ["S0", "L1", "R1"], scan=1) == {"S0"}
+
+
+def test_render_when_graphviz_missing_then_render_error_names_builtin(tmp_path: Path,
+                                                                     monkeypatch) -> None:
+    import shutil
+
+    monkeypatch.setattr(shutil, "which", lambda _name: None)
+    with pytest.raises(RenderError, match="--engine builtin"):
+        render(branches(), tmp_path / "g.svg", engine="graphviz")
+
+
+@pytest.mark.skipif(__import__("shutil").which("dot") is None, reason="Graphviz not installed")
+def test_render_when_graphviz_present_then_dot_draws_svg(tmp_path: Path) -> None:
+    out = tmp_path / "g.svg"
+    render(branches(), out, engine="graphviz", active=["S0"])
+    assert "<svg" in out.read_text()
