@@ -40,7 +40,7 @@ class CallMixin:
         return stdlib.lookup(name)
 
     def std_fb_names(self) -> list[str]:
-        return list(stdlib.FUNCTION_BLOCKS)
+        return stdlib.fb_names()
 
     # ------------------------------------------------------------------ entry points
     def call_expr(self: Resolver, e: n.Call, sc: Scope) -> t.Type:
@@ -303,26 +303,38 @@ class CallMixin:
                 for target in outs.values():
                     self.value(target, sc)
                 return t.ERROR
-        # type the arguments, then bind generic families
+        # type the arguments, pick the overload, then bind the type variables
         arg_types = {name: self.expr(arg, sc) for name, arg in bound.items()}
+        std = _choose_overload(std, arg_types)
+        ins = [p for p in std.params if p.direction != "OUT"] or ins
+
+        def param_of(name: str) -> Param:  # noqa: F811 - for the chosen overload
+            return std.param(name) or Param(name, ins[-1].type, ins[-1].direction,
+                                            ins[-1].binds)
+
+        def group(name: str, p: Param) -> str:
+            return p.binds or "#" + name
+
         groups: dict[str, t.Type | None] = {}
         for name, typ in arg_types.items():
-            fam = param_of(name).type
-            if fam in t.GENERIC_FAMILIES and not isinstance(typ, t.LiteralT):
-                prev = groups.get(fam)
-                groups[fam] = typ if prev is None else (t.common_type(prev, typ) or prev)
+            p = param_of(name)
+            if p.type in t.GENERIC_FAMILIES and not isinstance(typ, t.LiteralT):
+                key = group(name, p)
+                prev = groups.get(key)
+                groups[key] = typ if prev is None else (t.common_type(prev, typ) or prev)
         concrete: dict[str, t.Type] = {}
         for name, arg in bound.items():
             p = param_of(name)
             typ = arg_types[name]
             if p.type in t.GENERIC_FAMILIES:
-                want = groups.get(p.type)
+                key = group(name, p)
+                want = groups.get(key)
                 if want is None:  # literals only: the family's default
                     want = _DEFAULT_FOR_FAMILY.get(p.type)
                     if want is None:
                         want = t.default_literal_type(typ) if isinstance(
                             typ, t.LiteralT) else t.base_of(typ)
-                    groups[p.type] = want
+                    groups[key] = want
                 if not t.in_family(want, p.type):
                     self.report(codes.TYPE_MISMATCH, arg.span,
                                 f"parameter '{name}' of {std.name} must be {p.type},"
@@ -349,7 +361,7 @@ class CallMixin:
         ret: t.Type | None = None
         if std.returns is not None:
             if std.returns in t.GENERIC_FAMILIES:
-                ret = groups.get(std.returns) or t.ERROR
+                ret = groups.get(std.returns_binds or "") or t.ERROR
             elif std.returns in ("STRING", "WSTRING"):
                 ret = t.StringT(std.returns == "WSTRING")
             else:
@@ -365,6 +377,39 @@ class CallMixin:
         ordered = {nm: bound[nm] for nm in sorted(bound, key=lambda k: _order(std, k))}
         self.prog.call[id(node)] = CallInfo(std, ordered, outs, sig, instance, negated)
         return ret if ret is not None else t.ERROR
+
+
+def _fits(typ: t.Type, p: Param) -> bool:
+    if p.type in t.GENERIC_FAMILIES:
+        return t.in_family(typ, p.type)
+    if isinstance(typ, t.ErrorT):
+        return True
+    if p.type in ("STRING", "WSTRING"):
+        return isinstance(typ, t.StringT) and typ.wide == (p.type == "WSTRING")
+    want = t.elementary(p.type)
+    if want is None:
+        return False
+    if isinstance(typ, t.LiteralT):
+        return t.literal_fits(typ, want)
+    return t.can_widen(typ, want)
+
+
+def _choose_overload(std: StdFunction, arg_types: dict[str, t.Type]) -> StdFunction:
+    """The first signature of ``std`` (generic first, then typed overloads) whose parameters
+    accept the argument types; the generic one when none does (it reports the mismatch)."""
+    if not std.overloads:
+        return std
+    for cand in (std, *std.overloads):
+        ins = [p for p in cand.params if p.direction != "OUT"]
+        ok = True
+        for name, typ in arg_types.items():
+            p = cand.param(name) or (ins[-1] if cand.extensible and ins else None)
+            if p is None or not _fits(typ, p):
+                ok = False
+                break
+        if ok:
+            return cand
+    return std
 
 
 def _order(std: StdFunction, name: str) -> tuple[int, int]:

@@ -140,6 +140,9 @@ class Param:
     name: str
     type: str
     direction: str = "IN"
+    #: generic parameters (and the result) with the same label take one concrete type; a
+    #: generic parameter with no label is independent (SHL's N)
+    binds: str | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,6 +160,11 @@ class StdFunction:
     returns: str | None = None
     extensible: bool = False
     conversion: bool = False
+    #: further typed signatures of the same name (ADD(TOD, TIME) : TOD), tried in order when
+    #: the arguments do not fit this one
+    overloads: tuple[StdFunction, ...] = ()
+    #: the label of the result's type variable (see Param.binds)
+    returns_binds: str | None = None
 
     def param(self, name: str) -> Param | None:
         up = name.upper()

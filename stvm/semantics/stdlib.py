@@ -17,13 +17,19 @@ from stvm.semantics.model import Param, StdFunction
 
 
 def _f(name: str, params: str, returns: str, extensible: bool = False) -> StdFunction:
-    ps = tuple(Param(*p.split(":")) for p in params.split()) if params else ()
-    return StdFunction(name, "FUNCTION", ps, returns, extensible)
+    ps = tuple(_param(*p.split(":")) for p in params.split()) if params else ()
+    return StdFunction(name, "FUNCTION", ps, returns, extensible,
+                       returns_binds=returns if returns in t.GENERIC_FAMILIES else None)
+
+
+def _param(name: str, typ: str, direction: str = "IN") -> Param:
+    """In this fallback table, generic parameters of one family share one type variable."""
+    return Param(name, typ, direction, typ if typ in t.GENERIC_FAMILIES else None)
 
 
 def _fb(name: str, inputs: str, outputs: str) -> StdFunction:
-    ps = tuple(Param(*p.split(":"), "IN") for p in inputs.split())
-    ps += tuple(Param(*p.split(":"), "OUT") for p in outputs.split())
+    ps = tuple(_param(*p.split(":"), "IN") for p in inputs.split())
+    ps += tuple(_param(*p.split(":"), "OUT") for p in outputs.split())
     return StdFunction(name, "FUNCTION_BLOCK", ps, None)
 
 
@@ -123,9 +129,49 @@ def _conversion(name: str) -> StdFunction | None:
                        conversion=True)
 
 
+def _from_library(up: str) -> StdFunction | None:
+    """The interface from the library's own table (``stvm.stdlib.signatures``), converted."""
+    try:
+        from stvm.stdlib import signatures as lib
+    except ImportError:  # pragma: no cover - the table ships with stvm
+        return None
+    fb = lib.function_block(up)
+    if fb is not None:
+        ps = tuple(Param(p.name, p.type, "IN") for p in fb.inputs)
+        ps += tuple(Param(p.name, p.type, "OUT") for p in fb.outputs)
+        return StdFunction(fb.name, "FUNCTION_BLOCK", ps, None)
+    fn = lib.function(up)
+    if fn is None:
+        return None
+    sigs = []
+    for sig in fn.signatures:
+        ps = tuple(Param(p.name, p.type, "IN", p.binds) for p in sig.inputs)
+        ps += tuple(Param(p.name, p.type, "OUT", p.binds) for p in sig.outputs)
+        res = sig.result
+        sigs.append(StdFunction(fn.name, "FUNCTION", ps, res.type if res else None,
+                                sig.extensible, fn.family == "conversion",
+                                returns_binds=res.binds if res else None))
+    return StdFunction(**{**{f: getattr(sigs[0], f) for f in sigs[0].__slots__},
+                          "overloads": tuple(sigs[1:])})
+
+
+_CACHE: dict[str, StdFunction | None] = {}
+
+
 def lookup(name: str) -> StdFunction | None:
-    """The standard function or FB called ``name`` (any case), or None."""
+    """The standard function or FB called ``name`` (any case), or None.
+
+    The library's table (``stvm.stdlib.signatures``) is the source of truth; the table above
+    answers for names it does not know."""
     up = name.upper()
+    if up in _CACHE:
+        return _CACHE[up]
+    found = _from_library(up) or _lookup_fallback(up)
+    _CACHE[up] = found
+    return found
+
+
+def _lookup_fallback(up: str) -> StdFunction | None:
     found = FUNCTIONS.get(up) or FUNCTION_BLOCKS.get(up)
     if found is not None:
         return found
@@ -138,4 +184,19 @@ def lookup(name: str) -> StdFunction | None:
 
 def all_names() -> list[str]:
     """Names for "did you mean" hints (conversions are left out: there are too many)."""
-    return [*FUNCTIONS, *FUNCTION_BLOCKS]
+    names = {*FUNCTIONS, *FUNCTION_BLOCKS}
+    try:
+        from stvm.stdlib import signatures as lib
+        names |= {n for n, f in lib.FUNCTIONS.items() if f.family != "conversion"}
+        names |= set(lib.FUNCTION_BLOCKS)
+    except ImportError:  # pragma: no cover
+        pass
+    return sorted(names)
+
+
+def fb_names() -> list[str]:
+    try:
+        from stvm.stdlib import signatures as lib
+        return sorted({*FUNCTION_BLOCKS, *lib.FUNCTION_BLOCKS})
+    except ImportError:  # pragma: no cover
+        return list(FUNCTION_BLOCKS)
