@@ -80,6 +80,7 @@ CONFIGURATION Manipulator
         TARGET_OK : BOOL;               (* the move target X0/Y0/Z0 is reachable *)
         TARGET_REFUSED : BOOL;
         STABLE2, STABLE3 : BOOL;        (* the joint's reading moved at most 1 degree in a scan *)
+        SETTLE1, SETTLE2, SETTLE3 : BOOL;   (* the joint had MAX_TRIES direction decisions *)
     END_VAR
     RESOURCE Twido ON PLC
         TASK Periodic (INTERVAL := T#150ms, PRIORITY := 1);

@@ -24,11 +24,13 @@ PROGRAM Drive
         CTRL_STATUS, FAULT_CODE : INT;
         ST1, ST2, ST3, ST4, ST5, ST6, ST8, ST9, ST10, ST11, ST12, ST13 : BOOL;
         ST15, ST16, ST17, ST18, ST19, ST20 : BOOL;
+        SETTLE1, SETTLE2, SETTLE3 : BOOL;
         PH_CHECK, PH_PICK, PH_PLACE, PH_REST, PH_MOVE : BOOL;
         GRIP_CMD, FAULT_ACTIVE, CHECK_OK, CHECK_DONE, TARGET_OK, TARGET_REFUSED : BOOL;
     END_VAR
     VAR CONSTANT
         STALL_TIME : TIME := T#10s;
+        MAX_TRIES : INT := 3;           (* direction decisions before passing counts as done *)
     END_VAR
     VAR
         ik : InverseKinematics;
@@ -40,6 +42,8 @@ PROGRAM Drive
         act : INT;
         last_act : INT;
         open1, open2, open3 : BOOL;
+        tries1, tries2, tries3 : INT;
+        last4, last11, last18 : BOOL;
     END_VAR
 
     (* a new command clears a latched fault *)
@@ -104,6 +108,30 @@ PROGRAM Drive
     ELSE
         TARGET_REFUSED := FALSE;
     END_IF;
+
+    (* count the direction decisions of the joint being positioned (entries into its
+       direction step); the prepare steps before them reset the count *)
+    IF ST3 THEN
+        tries1 := 0;
+    ELSIF ST4 AND NOT last4 THEN
+        tries1 := tries1 + 1;
+    END_IF;
+    IF ST10 THEN
+        tries2 := 0;
+    ELSIF ST11 AND NOT last11 THEN
+        tries2 := tries2 + 1;
+    END_IF;
+    IF ST17 THEN
+        tries3 := 0;
+    ELSIF ST18 AND NOT last18 THEN
+        tries3 := tries3 + 1;
+    END_IF;
+    last4 := ST4;
+    last11 := ST11;
+    last18 := ST18;
+    SETTLE1 := tries1 >= MAX_TRIES;
+    SETTLE2 := tries2 >= MAX_TRIES;
+    SETTLE3 := tries3 >= MAX_TRIES;
 
     (* valves: a move step opens only while its joint's integer error is not zero *)
     open1 := (ST5 AND Z1_ACT < Z1_DIS) OR (ST6 AND Z1_ACT > Z1_DIS);
