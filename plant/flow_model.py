@@ -9,6 +9,10 @@ Model choices:
   (y is exponential between command activations, so the swept volume has a closed form). DCV and
   main-valve spools act as switches after their dead time: their lag opens the spool past the
   point where the FCV governs the flow within about a millisecond in the hydraulic model.
+* A new FCV target that becomes active inside an interval does not split it: y is piecewise
+  exponential with a known switch time, so the swept volume over the interval is the sum of the
+  closed forms of the pieces (``schedule_volume``). Only DCV and main-valve activations and hard
+  stops, which change which joints take flow, end an interval.
 * A joint is stalled when the pressure its load needs, (s*g_i + T_c)/(eta*D_i), exceeds what is
   left after the compensator (p_cr - dp_c). Meter-in only: a gravity-assisted joint runs away at
   the outlet-orifice limit Cd*A_d*sqrt(2|g_i|/(D_i*rho))/D_i (§3.9).
@@ -24,13 +28,16 @@ Model choices:
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 
 from plant.config import PlantConfig
-from plant.hydraulics import DelayLine, fcv_opening, orifice_k
+from plant.hydraulics import orifice_k
 from plant.interface import PlantBase
 from plant.mechanics import ArmParams
+
+_exp = math.exp
 
 
 def swept_volume(y0: float, ys: float, tau: float, t: float, qmax: float,
@@ -40,7 +47,9 @@ def swept_volume(y0: float, ys: float, tau: float, t: float, qmax: float,
         return min(qmax * ys, qcap) * t
     ysat = qcap / qmax
     if ysat >= y0 and ysat >= ys:
-        return qmax * (ys * t + (y0 - ys) * tau * (1.0 - math.exp(-t / tau)))
+        if y0 == ys:
+            return qmax * ys * t
+        return qmax * (ys * t + (y0 - ys) * tau * (1.0 - _exp(-t / tau)))
     if ysat <= y0 and ysat <= ys:
         return qcap * t
     tc = -tau * math.log((ysat - ys) / (y0 - ys))
@@ -48,20 +57,66 @@ def swept_volume(y0: float, ys: float, tau: float, t: float, qmax: float,
         if t <= tc:
             return qcap * t
         r = t - tc
-        return qcap * tc + qmax * (ys * r + (ysat - ys) * tau * (1.0 - math.exp(-r / tau)))
+        return qcap * tc + qmax * (ys * r + (ysat - ys) * tau * (1.0 - _exp(-r / tau)))
     if t <= tc:  # rises into saturation at tc
-        return qmax * (ys * t + (y0 - ys) * tau * (1.0 - math.exp(-t / tau)))
-    return (qmax * (ys * tc + (y0 - ys) * tau * (1.0 - math.exp(-tc / tau)))
+        return qmax * (ys * t + (y0 - ys) * tau * (1.0 - _exp(-t / tau)))
+    return (qmax * (ys * tc + (y0 - ys) * tau * (1.0 - _exp(-tc / tau)))
             + qcap * (t - tc))
 
 
-def time_for_volume(target: float, y0: float, ys: float, tau: float, t_max: float,
+def lagged(y0: float, ys: float, tau: float, t: float) -> float:
+    """Exact first-order lag: y after t seconds from y0 towards the held target ys."""
+    return ys + (y0 - ys) * _exp(-t / tau) if tau > 0.0 else ys
+
+
+def schedule_volume(y0: float, sched: list[tuple[float, float]], tau: float, t: float,
                     qmax: float, qcap: float) -> float:
-    """Smallest t in [0, t_max] with swept_volume(t) >= target (bisection; monotone)."""
+    """``swept_volume`` when the lag target changes inside [0, t].
+
+    ``sched`` lists (end_k, target_k) with increasing ends: target_k holds until end_k. The
+    volume is the sum of the closed forms of the pieces (y is continuous at each switch).
+    """
+    v = 0.0
+    start = 0.0
+    y = y0
+    for end, ys in sched:
+        if t <= end:
+            return v + swept_volume(y, ys, tau, t - start, qmax, qcap)
+        d = end - start
+        v += swept_volume(y, ys, tau, d, qmax, qcap)
+        y = lagged(y, ys, tau, d)
+        start = end
+    return v
+
+
+def schedule_opening(y0: float, sched: list[tuple[float, float]], tau: float,
+                     t: float) -> float:
+    """The lagged opening at time t under the target schedule ``sched``."""
+    start = 0.0
+    y = y0
+    for end, ys in sched:
+        if t <= end:
+            return lagged(y, ys, tau, t - start)
+        y = lagged(y, ys, tau, end - start)
+        start = end
+    return y
+
+
+def schedule_shift(sched: list[tuple[float, float]], t: float,
+                   rest: float) -> list[tuple[float, float]]:
+    """The schedule seen from time t on; the last piece ends at ``rest`` (the time left)."""
+    out = [(end - t, ys) for end, ys in sched[:-1] if end > t]
+    out.append((rest, sched[-1][1]))
+    return out
+
+
+def time_for_volume(target: float, y0: float, sched: list[tuple[float, float]], tau: float,
+                    t_max: float, qmax: float, qcap: float) -> float:
+    """Smallest t in [0, t_max] with schedule_volume(t) >= target (bisection; monotone)."""
     lo, hi = 0.0, t_max
     for _ in range(60):
         mid = 0.5 * (lo + hi)
-        if swept_volume(y0, ys, tau, mid, qmax, qcap) >= target:
+        if schedule_volume(y0, sched, tau, mid, qmax, qcap) >= target:
             hi = mid
         else:
             lo = mid
@@ -77,10 +132,12 @@ class FlowPlant(PlantBase):
         super().__init__(config, seed)
         cfg = self.config
         c, a, oil = cfg.circuit, cfg.actuation, cfg.oil
-        self._arm = ArmParams.from_config(cfg)
+        self._arm = arm = ArmParams.from_config(cfg)
+        self._grav2, self._grav3 = arm.grav2, arm.grav3
         js = cfg.joints
         self._D = [j.displacement for j in js]
         self._eta = [j.eta_m for j in js]
+        self._etad = [j.eta_m * j.displacement for j in js]
         self._tc = [j.coulomb for j in js]
         self._lo = [j.q_min for j in js]
         self._hi = [j.q_max for j in js]
@@ -105,10 +162,11 @@ class FlowPlant(PlantBase):
         for _ in range(5):
             p_unl = ((self._q_th - self._c_lp * p_unl) / k_mv) ** 2
         self._p_unl = p_unl
+        self._q_unl = self._q_th - self._c_lp * p_unl
         self._g_lcl = c.dcv_leakage
-        self._dcv_delay = a.relay_delay + a.dcv.dead_time
-        self._main_delay = a.relay_delay + a.main.dead_time
-        self._fcv_delay = a.fcv.dead_time
+        self._dcv_delay = round((a.relay_delay + a.dcv.dead_time) * 1e9)
+        self._main_delay = round((a.relay_delay + a.main.dead_time) * 1e9)
+        self._fcv_delay = round(a.fcv.dead_time * 1e9)
         self.reset()
 
     # --- interface --------------------------------------------------------------------------
@@ -117,23 +175,39 @@ class FlowPlant(PlantBase):
         self._q = self.initial_q(q0)
         self._qd = [0.0, 0.0, 0.0]
         self._y = 0.0
-        self._dirs_lines = [DelayLine(self._dcv_delay, 0) for _ in range(3)]
-        self._main_line = DelayLine(self._main_delay, False)
-        self._fcv_line = DelayLine(self._fcv_delay, 0.0)
-        self._all_lines = (*self._dirs_lines, self._main_line, self._fcv_line)
-        self._p_s = self._p_unl
-        self._q_tot = 0.0
-        # last interval's mean (pump, relief, unloading, actuators, leakage) flows and the
-        # integrated volumes of the same, m^3 (kept as plain floats: this is the hot path)
-        self._rates = (0.0, 0.0, 0.0, 0.0, 0.0)
+        # dead-time FIFOs of (activation time ns, value): DCV spools (one tuple for the three
+        # joints, they share the delay), main valve, FCV target opening; and the values in force
+        self._dcv_q: deque[tuple[int, tuple[int, int, int]]] = deque()
+        self._main_q: deque[tuple[int, bool]] = deque()
+        self._fcv_q: deque[tuple[int, float]] = deque()
+        self._dirs_now: tuple[int, int, int] = (0, 0, 0)
+        self._main_now = False
+        self._ys = 0.0
+        self._dirs_cmd: list[int] | None = None
+        self._dirs_last: tuple[int, int, int] = (0, 0, 0)
+        self._main_last = False
+        self._ys_last = 0.0
+        # last interval: (length s, pump, relief, unloading, actuator and leakage volumes m^3,
+        # time integral of p_s); integrated volumes of the same (plain floats: the hot path)
+        self._last = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         self._vols = [0.0, 0.0, 0.0, 0.0, 0.0]
 
     def _command(self, dirs: list[int], main: bool, volts: float) -> None:
         t = self.t_ns
-        for line, d in zip(self._dirs_lines, dirs, strict=True):
-            line.write(t, d)
-        self._main_line.write(t, main)
-        self._fcv_line.write(t, fcv_opening(volts, self._u0, self._ufull))
+        if dirs is not self._dirs_cmd:  # PlantBase makes a new list when the coils change
+            self._dirs_cmd = dirs
+            d = (dirs[0], dirs[1], dirs[2])
+            if d != self._dirs_last:
+                self._dirs_last = d
+                self._dcv_q.append((t + self._dcv_delay, d))
+        if main != self._main_last:
+            self._main_last = main
+            self._main_q.append((t + self._main_delay, main))
+        y = (volts - self._u0) / (self._ufull - self._u0)
+        y = 0.0 if y < 0.0 else (1.0 if y > 1.0 else y)
+        if y != self._ys_last:
+            self._ys_last = y
+            self._fcv_q.append((t + self._fcv_delay, y))
 
     @property
     def q(self) -> np.ndarray:
@@ -151,10 +225,15 @@ class FlowPlant(PlantBase):
         return self._y
 
     @property
+    def _p_s(self) -> float:
+        seg = self._last[0]
+        return self._last[6] / seg if self._main_now and seg > 0.0 else self._p_unl
+
+    @property
     def pressures(self) -> dict[str, float]:
-        main = self._main_line.value
+        main = self._main_now
         p_s = self._p_s
-        p_r = min(self._p_avail, self._p_cr) if self._q_tot > 0.0 else 0.0
+        p_r = min(self._p_avail, self._p_cr) if self._last[4] > 0.0 else 0.0
         g2, g3 = self._loads()
         out = {"p_s": p_s, "p_g": p_s if main else 0.0, "p_r": p_r}
         for i, g in enumerate((0.0, g2, g3)):
@@ -173,7 +252,8 @@ class FlowPlant(PlantBase):
     @property
     def flows(self) -> dict[str, float]:
         """Mean flows (m^3/s) over the last interval integrated; joint_i = D_i*qd_i."""
-        pump, relief, unl, act, leak = self._rates
+        seg, *vols = self._last[:6]
+        pump, relief, unl, act, leak = (v / seg for v in vols) if seg > 0.0 else (0.0,) * 5
         out = {"pump": pump, "relief": relief, "unloading": unl, "actuators": act, "fcv": act,
                "leakage": leak, "tank": act + leak}
         for i in range(3):
@@ -184,86 +264,114 @@ class FlowPlant(PlantBase):
     def _loads(self) -> tuple[float, float]:
         q = self._q
         c23 = math.cos(q[1] + q[2])
-        p = self._arm
-        return p.grav2 * math.cos(q[1]) + p.grav3 * c23, p.grav3 * c23
+        g3 = self._grav3 * c23
+        return self._grav2 * math.cos(q[1]) + g3, g3
 
     def _advance(self, dt_ns: int) -> None:
         t = self.t_ns
         t_end = t + dt_ns
-        lines = self._dirs_lines
-        main_line, fcv_line = self._main_line, self._fcv_line
-        every = self._all_lines
+        dcv_q, main_q, fcv_q = self._dcv_q, self._main_q, self._fcv_q
         while t < t_end:
+            while dcv_q and dcv_q[0][0] <= t:
+                self._dirs_now = dcv_q.popleft()[1]
+            while main_q and main_q[0][0] <= t:
+                self._main_now = main_q.popleft()[1]
+            while fcv_q and fcv_q[0][0] <= t:
+                self._ys = fcv_q.popleft()[1]
             nxt = t_end
-            for ln in every:
-                if ln._queue:
-                    ln.advance(t)
-                    if ln._queue:
-                        e = ln._queue[0][0]
-                        if e < nxt:
-                            nxt = e
-            self._interval((nxt - t) * 1e-9, [lines[0].value, lines[1].value, lines[2].value],
-                           main_line.value, fcv_line.value)
+            if dcv_q and dcv_q[0][0] < nxt:
+                nxt = dcv_q[0][0]
+            if main_q and main_q[0][0] < nxt:
+                nxt = main_q[0][0]
+            T = (nxt - t) * 1e-9
+            if fcv_q and fcv_q[0][0] < nxt:
+                # FCV targets activating inside the interval: a piecewise target schedule
+                sched = []
+                ys = self._ys
+                while fcv_q and fcv_q[0][0] < nxt:
+                    te, new = fcv_q.popleft()
+                    sched.append(((te - t) * 1e-9, ys))
+                    ys = new
+                sched.append((T, ys))
+                self._ys = ys
+                self._interval(T, sched)
+            else:
+                self._interval(T, None)
             t = nxt
         self.t_ns = t_end
 
-    def _interval(self, T: float, dirs: list[int], main: bool, ys: float) -> None:
+    def _interval(self, T: float, sched: list[tuple[float, float]] | None) -> None:
+        """Advance T seconds with the switch states in force; ``sched``: FCV target schedule
+        inside the interval (None: the target ``self._ys`` holds throughout)."""
         q, D, lo, hi = self._q, self._D, self._lo, self._hi
-        g2, g3 = self._loads()
-        loads = (0.0, g2, g3)
+        dirs = self._dirs_now
+        main = self._main_now
+        c23 = math.cos(q[1] + q[2])
+        g3 = self._grav3 * c23
+        loads = (0.0, self._grav2 * math.cos(q[1]) + g3, g3)
         vol = self._vols
-        qd = [0.0, 0.0, 0.0]
-        while T > 0.0:
-            flowing: list[int] = []
-            weights: list[float] = []
-            g_leak = 0.0
-            for i in range(3):
-                s = dirs[i] if main else 0
-                if s == 0:
-                    g_leak += self._g_lcl
-                    continue
-                if (s > 0 and q[i] >= hi[i]) or (s < 0 and q[i] <= lo[i]):
-                    g_leak += self._gleak[i]
-                    continue
-                need = (s * loads[i] + self._tc[i]) / (self._eta[i] * D[i])
-                if need >= self._p_avail:
-                    g_leak += self._gleak[i]
-                    continue
-                flowing.append(i)
-                weights.append(math.sqrt(self._p_avail - need))
+        tau = self._tau
+        ys = self._ys
+        qmax = self._qmax
+        while True:
+            qd = [0.0, 0.0, 0.0]
             y0 = self._y
-            tau = self._tau
             seg = T
             vflow = 0.0
+            flowing: list[int] = []
             if main:
-                ov = self._ov
+                weights: list[float] = []
+                g_leak = 0.0
+                p_avail = self._p_avail
+                for i in (0, 1, 2):
+                    s = dirs[i]
+                    if s == 0:
+                        g_leak += self._g_lcl
+                        continue
+                    if (q[i] >= hi[i]) if s > 0 else (q[i] <= lo[i]):
+                        g_leak += self._gleak[i]
+                        continue
+                    need = (s * loads[i] + self._tc[i]) / self._etad[i]
+                    if need >= p_avail:
+                        g_leak += self._gleak[i]
+                        continue
+                    flowing.append(i)
+                    weights.append(math.sqrt(p_avail - need))
                 qcap = self._q_th - (self._c_lp + g_leak) * self._p_cr
                 if flowing:
-                    wsum = sum(weights)
-                    shares = [w / wsum for w in weights]
-                    vflow = swept_volume(y0, ys, tau, seg, self._qmax, qcap)
+                    if len(flowing) == 1:
+                        shares = [1.0]
+                    else:
+                        wsum = sum(weights)
+                        shares = [w / wsum for w in weights]
+                    if sched is None:
+                        vflow = swept_volume(y0, ys, tau, seg, qmax, qcap)
+                    else:
+                        vflow = schedule_volume(y0, sched, tau, seg, qmax, qcap)
                     # earliest stop reached inside the interval, if any
                     for i, sh in zip(flowing, shares, strict=True):
-                        s = dirs[i]
-                        dist = (hi[i] - q[i]) if s > 0 else (q[i] - lo[i])
+                        dist = (hi[i] - q[i]) if dirs[i] > 0 else (q[i] - lo[i])
                         if vflow * sh / D[i] > dist:
-                            t_hit = time_for_volume(dist * D[i] / sh, y0, ys, tau, seg,
-                                                    self._qmax, qcap)
+                            t_hit = time_for_volume(dist * D[i] / sh, y0,
+                                                    sched or [(T, ys)], tau, seg, qmax, qcap)
                             if t_hit < seg:
                                 seg = t_hit
                     if seg < T:
-                        vflow = swept_volume(y0, ys, tau, seg, self._qmax, qcap)
+                        vflow = (swept_volume(y0, ys, tau, seg, qmax, qcap) if sched is None
+                                 else schedule_volume(y0, sched, tau, seg, qmax, qcap))
                     for i, sh in zip(flowing, shares, strict=True):
                         s = dirs[i]
                         dq = sh * vflow / D[i]
                         if self._meter_in and s * loads[i] < 0.0:
                             dq = max(dq, self._run_k[i] * math.sqrt(abs(loads[i])) * seg)
-                        nq = q[i] + s * dq
+                        qi = q[i]
+                        nq = qi + s * dq
                         nq = hi[i] if nq > hi[i] else (lo[i] if nq < lo[i] else nq)
-                        qd[i] = (nq - q[i]) / seg
+                        qd[i] = (nq - qi) / seg
                         q[i] = nq
-                den = 1.0 + ov * (self._c_lp + g_leak)
-                ps_int = (self._p_cr * seg + ov * (self._q_th * seg - vflow)) / den
+                ov = self._ov
+                ps_int = ((self._p_cr * seg + ov * (self._q_th * seg - vflow))
+                          / (1.0 + ov * (self._c_lp + g_leak)))
                 v_pump = self._q_th * seg - self._c_lp * ps_int
                 v_leak = g_leak * ps_int
                 v_rv = v_pump - vflow - v_leak
@@ -271,27 +379,29 @@ class FlowPlant(PlantBase):
                 vol[1] += v_rv
                 vol[3] += vflow
                 vol[4] += v_leak
-                self._p_s = ps_int / seg
-                self._rates = (v_pump / seg, v_rv / seg, 0.0, vflow / seg, v_leak / seg)
+                self._last = (seg, v_pump, v_rv, 0.0, vflow, v_leak, ps_int)
             else:
-                v_pump = (self._q_th - self._c_lp * self._p_unl) * seg
+                v_pump = self._q_unl * seg
                 vol[0] += v_pump
                 vol[2] += v_pump
-                self._p_s = self._p_unl
-                self._rates = (v_pump / seg, 0.0, v_pump / seg, 0.0, 0.0)
-            self._q_tot = vflow / seg
-            for i in range(3):
-                if i in flowing or loads[i] == 0.0:
-                    continue
+                self._last = (seg, v_pump, 0.0, v_pump, 0.0, 0.0, 0.0)
+            for i in (1, 2):  # joint 1 carries no gravity load: it never drifts
                 if main and dirs[i] != 0:
-                    continue  # stalled or at its stop: held
-                w = -loads[i] / self._drift_den[i]
-                nq = q[i] + w * seg
+                    continue  # flowing, stalled or at its stop: held
+                if loads[i] == 0.0:
+                    continue
+                qi = q[i]
+                nq = qi - loads[i] / self._drift_den[i] * seg
                 nq = hi[i] if nq > hi[i] else (lo[i] if nq < lo[i] else nq)
-                qd[i] = (nq - q[i]) / seg
+                qd[i] = (nq - qi) / seg
                 q[i] = nq
-            self._y = ys + (y0 - ys) * math.exp(-seg / tau) if tau > 0.0 else ys
+            if sched is None:
+                self._y = ys + (y0 - ys) * _exp(-seg / tau) if tau > 0.0 else ys
+            else:
+                self._y = schedule_opening(y0, sched, tau, seg)
             T -= seg
             if T < 1e-12:
                 break
+            if sched is not None:
+                sched = schedule_shift(sched, seg, T)
         self._qd = qd

@@ -70,6 +70,11 @@ class PlantBase:
         self._main = False
         self._analog: dict[str, int] = {}
         self._volts_per_count = cfg.io.analog_out_full_scale_v / cfg.io.analog_out_counts
+        self._volts_full = cfg.io.analog_out_full_scale_v
+        self._fcv_point = cfg.io.fcv_command
+        self._counts_in: object = None
+        g = cfg.gripper
+        self._grip_ns = (round(g.open_time * 1e9), round(g.close_time * 1e9))
         self.sensors = PotentiometerBank(cfg, seed)
         self.invalid_coil_events = 0
         self.t_ns = 0
@@ -81,16 +86,20 @@ class PlantBase:
     def set_outputs(self, digital: Mapping[str, bool],
                     analog: Mapping[str, int] | None = None) -> None:
         """Latch the PLC's published outputs; they act after each valve's dead time."""
+        changed = False
         if digital != self._digital_in:
             self._digital_in = dict(digital)
             self._digital.update(digital)
             self._decode_digital()
+            changed = True
         if analog:
             self._analog.update(analog)
-        io = self.config.io
-        counts = int(self._analog.get(io.fcv_command, 0))
-        volts = min(max(counts * self._volts_per_count, 0.0), io.analog_out_full_scale_v)
-        self._command(self._dirs, self._main, volts)
+        counts = self._analog.get(self._fcv_point, 0)
+        if changed or counts != self._counts_in:
+            # unchanged commands are no-ops for the dead-time FIFOs, so skipping them is exact
+            self._counts_in = counts
+            volts = min(max(int(counts) * self._volts_per_count, 0.0), self._volts_full)
+            self._command(self._dirs, self._main, volts)
 
     def _decode_digital(self) -> None:
         d = self._digital
@@ -113,9 +122,8 @@ class PlantBase:
         raise NotImplementedError
 
     def _update_gripper(self) -> None:
-        g = self.config.gripper
-        need = g.close_time if self._grip_cmd else g.open_time
-        if self._grip_state != self._grip_cmd and self.t_ns - self._grip_since >= round(need * 1e9):
+        if self._grip_state != self._grip_cmd and (
+                self.t_ns - self._grip_since >= self._grip_ns[self._grip_cmd]):
             self._grip_state = self._grip_cmd
 
     # --- clock ------------------------------------------------------------------------------
@@ -156,6 +164,7 @@ class PlantBase:
         self._dirs = [0, 0, 0]
         self._main = False
         self._analog.clear()
+        self._counts_in = None
         self.t_ns = 0
         self._grip_cmd = self._grip_state = False
         self._grip_since = 0

@@ -66,19 +66,16 @@ class PotentiometerBank:
     def reset(self) -> None:
         children = np.random.SeedSequence(self._seed).spawn(len(self.names))
         self._rngs = [np.random.Generator(np.random.PCG64(c)) for c in children]
+        # every read draws once on every channel, so one position serves all channel blocks
         self._blocks: list[list[float]] = [[] for _ in self.names]
-        self._pos = [0] * len(self.names)
+        self._pos = _BLOCK
         self.reads = 0
+        self._chan = tuple(zip(self.names, self._offset, self._slope, self._gain, self._voff,
+                               strict=True))
 
-    def _noise(self, ch: int) -> float:
-        pos = self._pos[ch]
-        block = self._blocks[ch]
-        if pos >= len(block):
-            block = self._rngs[ch].standard_normal(_BLOCK).tolist()
-            self._blocks[ch] = block
-            pos = 0
-        self._pos[ch] = pos + 1
-        return block[pos]
+    def _refill(self) -> None:
+        self._blocks = [rng.standard_normal(_BLOCK).tolist() for rng in self._rngs]
+        self._pos = 0
 
     def voltage(self, ch: int, q_rad: float) -> float:
         """Noise-free wiper voltage of channel ch for a joint angle (rad), before clipping."""
@@ -91,21 +88,23 @@ class PotentiometerBank:
         top = self._levels - 1
         sigma = self._sigma
         scale = self._scale
-        pos = self._pos
-        blocks = self._blocks
-        for ch, name in enumerate(self.names):
-            v = (q[ch] * _DEG - self._offset[ch]) / self._slope[ch] * self._gain[ch] \
-                + self._voff[ch]
-            if sigma:
-                if pos[ch] >= len(blocks[ch]):
-                    v += sigma * self._noise(ch)
-                else:
-                    v += sigma * blocks[ch][pos[ch]]
-                    pos[ch] += 1
-            x = v * scale
-            # int() truncates, which equals floor for x >= 0; negative values clip to 0
-            out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
         self.reads += 1
+        if sigma:
+            pos = self._pos
+            if pos >= _BLOCK:
+                self._refill()
+                pos = 0
+            self._pos = pos + 1
+            chans = zip(self._chan, q, self._blocks, strict=True)
+            for (name, off, slope, gain, voff), qi, block in chans:
+                v = (qi * _DEG - off) / slope * gain + voff + sigma * block[pos]
+                x = v * scale
+                # int() truncates, which equals floor for x >= 0; negative values clip to 0
+                out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
+        else:
+            for (name, off, slope, gain, voff), qi in zip(self._chan, q, strict=True):
+                x = ((qi * _DEG - off) / slope * gain + voff) * scale
+                out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
         return out
 
 
