@@ -27,6 +27,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--syntax-only", action="store_true",
                    help="stop after parsing (no name or type checks)")
     p.add_argument("--explain", metavar="CODE", help="print the documentation of a code")
+    p.add_argument("--dump-symbols", action="store_true",
+                   help="print the symbol tables (POUs, variables, types, steps, tasks)")
     p.set_defaults(func=run)
 
 
@@ -74,6 +76,10 @@ def run(args: argparse.Namespace) -> int:
         if errors or warnings:
             print(f"{errors} error(s), {warnings} warning(s) in {len(report.files)} file(s)",
                   file=sys.stderr)
+    if getattr(args, "dump_symbols", False) and not any(d.is_error for d in diags):
+        from stvm.semantics.dump import dump_paths
+
+        print(dump_paths(args.paths, args.profile, args.strict) or "")
     if report.usage_error:
         return EXIT_USAGE
     return EXIT_USER_ERROR if any(d.is_error for d in diags) else EXIT_OK

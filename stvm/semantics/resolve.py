@@ -177,9 +177,14 @@ class Resolver(ExprMixin, CallMixin, StmtMixin, SfcMixin):
             return self._enum(spec, name or "<anonymous enum>")
         if isinstance(spec, n.StructType):
             fields: list[tuple[str, t.Type]] = []
+            defaults: list[tuple[str, Any]] = []
             seen: dict[str, n.Ident] = {}
             for decl in spec.fields:
                 ftype = self.type_spec(decl.type)
+                if decl.init is not None and not isinstance(ftype, t.ErrorT):
+                    scope = getattr(self, "_decl_scope", None) or self.global_scope
+                    value = self.initializer(decl.init, ftype, scope)
+                    defaults.extend((ident.name, value) for ident in decl.names)
                 for ident in decl.names:
                     if ident.name.upper() in seen:
                         self.report(codes.DUPLICATE_DECLARATION, ident.span,
@@ -187,7 +192,7 @@ class Resolver(ExprMixin, CallMixin, StmtMixin, SfcMixin):
                         continue
                     seen[ident.name.upper()] = ident
                     fields.append((ident.name, ftype))
-            return t.StructT(name or "<anonymous struct>", tuple(fields))
+            return t.StructT(name or "<anonymous struct>", tuple(fields), tuple(defaults))
         if isinstance(spec, n.RefType):
             target = self.type_spec(spec.target)
             return t.ERROR if isinstance(target, t.ErrorT) else t.RefT(target)

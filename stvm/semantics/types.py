@@ -16,6 +16,7 @@ it with a concrete type before anything is written to the side tables.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 # name -> (bits, kind); kind one of: bool bits sint uint real dur date tod dt
@@ -129,6 +130,9 @@ class StructT:
 
     name: str
     fields: tuple[tuple[str, Type], ...]
+    #: declared initial values of fields, (name, folded value or Initializer node); fields
+    #: without one take their type's default. Not part of equality.
+    defaults: tuple[tuple[str, object], ...] = dataclasses.field(default=(), compare=False)
 
     def field(self, name: str) -> Type | None:
         up = name.upper()
