@@ -212,3 +212,38 @@ def test_levels_when_same_command_sequence_then_final_angles_agree():
     # the B chamber and the return manifold pressurise (docs/plant.md, "Agreement of the levels").
     assert speeds["hydraulic"] == pytest.approx(speeds["flow"], rel=0.02)
     assert np.allclose(finals["hydraulic"], finals["flow"], atol=math.radians(5.0))
+
+
+def test_flow_when_valve_target_switches_inside_interval_then_volume_is_exact_integral():
+    from plant.flow_model import schedule_opening, schedule_volume
+    tau, qmax = 0.05, 6.0e-5
+    sched = [(0.010, 0.9), (0.060, 0.05), (0.150, 0.6)]
+    for qcap in (1.0, 4.0e-5, 2.0e-5):  # never saturated, saturated for a while, mostly capped
+        n = 150_000
+        dt = 0.150 / n
+        y = 0.3
+        vol = 0.0
+        for k in range(n):
+            t = (k + 0.5) * dt
+            ys = next(v for end, v in sched if t <= end)
+            y_mid = ys + (y - ys) * math.exp(-0.5 * dt / tau)
+            vol += min(qmax * y_mid, qcap) * dt
+            y = ys + (y - ys) * math.exp(-dt / tau)
+        assert schedule_volume(0.3, sched, tau, 0.150, qmax, qcap) == pytest.approx(vol, rel=1e-6)
+        assert schedule_opening(0.3, sched, tau, 0.150) == pytest.approx(y, rel=1e-9)
+
+
+def test_flow_when_scan_split_at_valve_switch_then_same_motion_as_one_step():
+    # The FCV target activating 10 ms into the scan is folded into one interval; stepping to the
+    # switch first and then on must give the same motion, up to the loads being taken at the
+    # scan start instead of 10 ms in (J3's leakage drift near vertical is the most sensitive).
+    whole, split = make("flow"), make("flow")
+    for volts in (3.5, 4.8, 3.1, 6.0, 2.0):
+        for p in (whole, split):
+            p.set_outputs(outputs(J2_UP, J1_CCW), {FCV: counts(volts)})
+        whole.step(0.15)
+        split.step(0.01)
+        split.step(0.14)
+    assert np.allclose(whole.q, split.q, rtol=0.0, atol=math.radians(5e-4))
+    assert whole.volumes["actuators"] == pytest.approx(split.volumes["actuators"], rel=1e-9)
+    assert whole.fcv_opening == pytest.approx(split.fcv_opening, rel=1e-12)
