@@ -4,7 +4,7 @@ The command sequence is one minute of a PLC driving the arm the way the seed's s
 one joint at a time (main valve + one DCV coil), a proportional-valve command that a P-controller
 lowers scan by scan, pauses with every valve closed, and the potentiometers read every 150 ms scan.
 
-Run: .venv/bin/python bench/plant.py [--repeat N]
+Run: .venv/bin/python bench/plant.py [--repeat N] [--levels flow hydraulic] [--no-batch]
 """
 
 from __future__ import annotations
@@ -70,23 +70,28 @@ def run_batch(level: str, seq, n: int) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3, help="best of N runs (default 3)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per figure (default 3)")
     ap.add_argument("--batch", type=int, default=100)
+    ap.add_argument("--levels", nargs="+", default=["flow", "hydraulic"],
+                    choices=["flow", "hydraulic"])
+    ap.add_argument("--no-batch", action="store_true", help="single instances only")
     args = ap.parse_args()
     seq = command_sequence()
     print(f"plant benchmark: {DURATION:.0f} s command sequence, {len(seq)} scans of "
-          f"{SCAN * 1000:.0f} ms, best of {args.repeat}")
-    for level in ("flow", "hydraulic"):
-        wall = min(run_single(level, seq) for _ in range(args.repeat))
+          f"{SCAN * 1000:.0f} ms, best (median) of {args.repeat}")
+    for level in args.levels:
+        walls = sorted(run_single(level, seq) for _ in range(args.repeat))
+        wall, med = walls[0], walls[len(walls) // 2]
         print(f"  {level:9s} 1 instance   : {wall * 1000:9.1f} ms wall  "
-              f"{DURATION / wall:10.0f}x real time")
+              f"{DURATION / wall:10.0f}x real time  (median {DURATION / med:.0f}x)")
+        if args.no_batch:
+            continue
         reps = args.repeat if level == "flow" else 1
         wall_b = min(run_batch(level, seq, args.batch) for _ in range(reps))
         per = wall_b / args.batch
         print(f"  {level:9s} {args.batch} batch    : {wall_b * 1000:9.1f} ms wall  "
               f"{DURATION / per:10.0f}x real time per instance "
               f"({per * 1e6 / len(seq):.1f} us per instance-scan)")
-
 
 
 if __name__ == "__main__":
