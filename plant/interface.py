@@ -133,7 +133,8 @@ class PlantBase:
         if dt_ns <= 0:
             raise ValueError("dt must be positive")
         self._advance(dt_ns)
-        self._update_gripper()
+        if self._grip_state != self._grip_cmd:
+            self._update_gripper()
 
     def _advance(self, dt_ns: int) -> None:
         raise NotImplementedError

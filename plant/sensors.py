@@ -83,29 +83,33 @@ class PotentiometerBank:
         return v * self._gain[ch] + self._voff[ch]
 
     def read(self, q: Sequence[float]) -> dict[str, int]:
-        """One ADC conversion of every channel (one noise draw each)."""
-        out = {}
-        top = self._levels - 1
-        sigma = self._sigma
-        scale = self._scale
+        """One ADC conversion of every channel (one noise draw each).
+
+        Written out for the three channels (the configuration always has three joints): this
+        runs once per PLC scan, and the loop form costs half as much again."""
         self.reads += 1
+        (n0, o0, s0, g0, w0), (n1, o1, s1, g1, w1), (n2, o2, s2, g2, w2) = self._chan
+        v0 = (q[0] * _DEG - o0) / s0 * g0 + w0
+        v1 = (q[1] * _DEG - o1) / s1 * g1 + w1
+        v2 = (q[2] * _DEG - o2) / s2 * g2 + w2
+        sigma = self._sigma
         if sigma:
             pos = self._pos
             if pos >= _BLOCK:
                 self._refill()
                 pos = 0
             self._pos = pos + 1
-            chans = zip(self._chan, q, self._blocks, strict=True)
-            for (name, off, slope, gain, voff), qi, block in chans:
-                v = (qi * _DEG - off) / slope * gain + voff + sigma * block[pos]
-                x = v * scale
-                # int() truncates, which equals floor for x >= 0; negative values clip to 0
-                out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
-        else:
-            for (name, off, slope, gain, voff), qi in zip(self._chan, q, strict=True):
-                x = ((qi * _DEG - off) / slope * gain + voff) * scale
-                out[name] = 0 if x < 0.0 else (top if x >= top else int(x))
-        return out
+            b0, b1, b2 = self._blocks
+            v0 += sigma * b0[pos]
+            v1 += sigma * b1[pos]
+            v2 += sigma * b2[pos]
+        scale = self._scale
+        top = self._levels - 1
+        x0, x1, x2 = v0 * scale, v1 * scale, v2 * scale
+        # int() truncates, which equals floor for x >= 0; negative values clip to 0
+        return {n0: 0 if x0 < 0.0 else (top if x0 >= top else int(x0)),
+                n1: 0 if x1 < 0.0 else (top if x1 >= top else int(x1)),
+                n2: 0 if x2 < 0.0 else (top if x2 >= top else int(x2))}
 
 
 class BatchPotentiometerBank:
