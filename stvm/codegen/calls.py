@@ -190,6 +190,8 @@ def _conversion(name: str, src: t.Type, dst: t.Type) -> str | None:
 def store_expr(ctx: Ctx, target: n.Expr, code: str) -> str:
     """An *expression* that stores ``code`` into ``target`` (used inside call expressions)."""
     sym = ctx.symbol(target)
+    if isinstance(target, n.Name) and isinstance(sym, m.TransitionSymbol):
+        return f"(_tr := {code})"
     if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
         g = ctx.resolve_global(sym)
         if g.location is None:
@@ -224,6 +226,8 @@ def store_stmts(ctx: Ctx, target: n.Expr, code: str) -> list[str]:
     sym = ctx.symbol(target)
     if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
         return ctx.write_var(sym, code)
+    if isinstance(target, n.Name) and isinstance(sym, m.TransitionSymbol):
+        return [f"_tr = {code}"]  # a transition body's result (see sfc_hook)
     if isinstance(target, n.Location) and isinstance(sym, m.LocatedSymbol):
         from stvm.codegen import located
 

@@ -176,8 +176,15 @@ def _used_symbols(ctx: Ctx, body: tuple[n.Node, ...]) -> list[m.VarSymbol]:
 
 
 def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
-                      edges: list[m.VarSymbol] | None = None, span=None) -> None:
-    """``def <header>:`` with cached locals, the body emitted by ``emit_fn``, and write-back."""
+                      edges: list[m.VarSymbol] | None = None, span=None,
+                      tail=None) -> None:
+    """``def <header>:`` with cached locals, the body emitted by ``emit_fn``, and write-back.
+
+    ``tail`` (optional) emits lines that run after the write-back, with nothing cached: the
+    chart scan of a POU with an SFC body goes there, so that the chart (its transitions, the
+    actions, ``SFCReset``) sees what the POU's own statements just assigned, and what the
+    actions assign is not overwritten by the statements' stale locals. A RETURN among the
+    statements leaves the block before the tail (it ends the POU's invocation)."""
     em = ctx.em
     em.line(f"def {header}:", span)
     em.indent += 1
@@ -209,6 +216,9 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
     if not back:
         em.line("pass")
     em.indent -= 1
+    if tail is not None:
+        ctx.block.cached = set()
+        tail()
     prologue: list[tuple[int, str, object]] = []
     for u in used:
         if u.key in edge_keys:
@@ -256,10 +266,13 @@ def emit_instance_class(ctx: Ctx, pou: m.PouInfo) -> None:
 
     def emit_body() -> None:
         stmt.emit_body(ctx, pou.node.body)
-        if pou.sfc is not None:
-            em.line("self._sfc.scan(_now)", pou.sfc.node.span)
 
-    emit_method_block(ctx, "_body(self)", body, emit_body, edges, pou.node.span)
+    def emit_chart_scan() -> None:
+        assert pou.sfc is not None
+        em.line("self._sfc.scan(_now)", pou.sfc.node.span)
+
+    emit_method_block(ctx, "_body(self)", body, emit_body, edges, pou.node.span,
+                      tail=emit_chart_scan if pou.sfc is not None else None)
     if pou.sfc is not None:
         sfc_hook.emit_chart_methods(ctx, pou)
     em.indent -= 1

@@ -12,7 +12,9 @@ other code block (cached locals, line map):
 ``__init__`` sets ``self._sfc = _chart_<POU>(self)``, a factory built here that assembles a
 :class:`~stvm.runtime.sfc.ChartDef` from those bound methods (steps in ``SfcInfo.steps`` order, so
 step index ``i`` is the ``i``-th declared step) and returns its ``ChartRuntime``. ``_body`` runs
-the POU's ST statements, if any, then ``self._sfc.scan(_now)``. In expressions ``step.X`` is
+the POU's ST statements, if any, stores what they assigned back into the instance, then calls
+``self._sfc.scan(_now)`` (so ``SFCReset := stop;`` acts in the same scan, and an action's
+assignment is the one that stays). In expressions ``step.X`` is
 ``self._sfc.active[i]`` and ``step.T`` is ``self._sfc.t(i)``.
 """
 
