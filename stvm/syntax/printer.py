@@ -195,17 +195,22 @@ class Printer:
             self.next_comment += 1
             self.lines.append(INDENT * depth + c.text.rstrip())
 
-    def trailing(self, line: int, after: int) -> None:
+    def trailing(self, line: int, after: int, before: int = 1 << 62) -> None:
         while self.next_comment < len(self.comments):
             c = self.comments[self.next_comment]
-            if c.line != line or c.end_line != line or c.start < after or not self.lines:
+            if c.line != line or c.end_line != line or c.start < after or c.start >= before \
+                    or not self.lines:
                 return
             self.next_comment += 1
             self.lines[-1] += " " + c.text.rstrip()
 
     def emit(self, depth: int, text: str, node: n.Node | None = None, *,
-             end: bool = False) -> None:
-        """One output line. ``node`` anchors comments: before its start, or (``end``) its end."""
+             end: bool = False, children: Sequence[n.Node] = ()) -> None:
+        """One output line. ``node`` anchors comments: before its start, or (``end``) its end.
+
+        A header line (``IF ... THEN``, ``VAR``) takes a comment on its own source line only
+        when the comment comes before the first of ``children``.
+        """
         if node is not None and self.comments and node.span.line > 0:
             if end:
                 self.flush_before(node.span.end, depth + 1)
@@ -216,7 +221,8 @@ class Printer:
             if end:
                 self.trailing(node.span.end_line, node.span.end)
             else:
-                self.trailing(node.span.line, node.span.start)
+                first = next((c.span.start for c in children if c.span.line > 0), node.span.end)
+                self.trailing(node.span.line, node.span.start, first)
 
     def emit_simple(self, depth: int, text: str, node: n.Node) -> None:
         """A line that holds all of ``node``: a comment after it on its last line trails it."""
@@ -240,7 +246,7 @@ class Printer:
 
     def top(self, e: n.Node) -> None:
         if isinstance(e, n.TypeBlock):
-            self.emit(0, "TYPE", e)
+            self.emit(0, "TYPE", e, children=e.decls)
             for d in e.decls:
                 self.type_decl(1, d)
             self.emit(0, "END_TYPE", e, end=True)
@@ -259,7 +265,7 @@ class Printer:
             raise TypeError(f"cannot print {type(e).__name__} at the top level")
 
     def pou(self, e: n.Node, header: str, footer: str) -> None:
-        self.emit(0, header, e)
+        self.emit(0, header, e, children=(*e.var_blocks, *e.body))  # type: ignore[attr-defined]
         for block in e.var_blocks:  # type: ignore[attr-defined]
             self.var_block(1, block)
         self.stmts(1, e.body)  # type: ignore[attr-defined]
@@ -273,7 +279,7 @@ class Printer:
     def type_decl(self, depth: int, d: n.TypeDecl) -> None:
         init = f" := {expr(d.init)}" if d.init is not None else ""
         if isinstance(d.spec, n.StructType):
-            self.emit(depth, f"{d.name.name} : STRUCT", d)
+            self.emit(depth, f"{d.name.name} : STRUCT", d, children=d.spec.fields)
             for f in d.spec.fields:
                 self.var_decl(depth + 1, f)
             self.emit(depth, f"END_STRUCT{init};", d, end=True)
@@ -281,14 +287,14 @@ class Printer:
             self.emit_simple(depth, f"{d.name.name} : {type_spec(d.spec)}{init};", d)
 
     def var_block(self, depth: int, b: n.VarBlock) -> None:
-        self.emit(depth, " ".join((b.kind, *b.qualifiers)), b)
+        self.emit(depth, " ".join((b.kind, *b.qualifiers)), b, children=b.decls)
         for d in b.decls:
             self.var_decl(depth + 1, d)
         self.emit(depth, "END_VAR", b, end=True)
 
     def var_decl(self, depth: int, d: n.VarDecl) -> None:
         if isinstance(d.type, n.StructType):
-            self.emit(depth, f"{_decl_head(d)} : STRUCT", d)
+            self.emit(depth, f"{_decl_head(d)} : STRUCT", d, children=d.type.fields)
             for f in d.type.fields:
                 self.var_decl(depth + 1, f)
             self.emit(depth, "END_STRUCT" + _decl_tail(d), d, end=True)
@@ -306,20 +312,20 @@ class Printer:
         elif isinstance(s, n.CallStmt):
             self.emit_simple(depth, f"{expr(s.target)}({args(s.args)});", s)
         elif isinstance(s, n.If):
-            self.emit(depth, f"IF {expr(s.condition)} THEN", s)
+            self.emit(depth, f"IF {expr(s.condition)} THEN", s, children=s.then_body)
             self.stmts(depth + 1, s.then_body)
             for branch in s.elsifs:
-                self.emit(depth, f"ELSIF {expr(branch.condition)} THEN", branch)
+                self.emit(depth, f"ELSIF {expr(branch.condition)} THEN", branch, children=branch.body)
                 self.stmts(depth + 1, branch.body)
             if s.else_body is not None:
                 self.emit(depth, "ELSE")
                 self.stmts(depth + 1, s.else_body)
             self.emit(depth, "END_IF;", s, end=True)
         elif isinstance(s, n.Case):
-            self.emit(depth, f"CASE {expr(s.selector)} OF", s)
+            self.emit(depth, f"CASE {expr(s.selector)} OF", s, children=s.branches)
             for branch in s.branches:
                 labels = ", ".join(expr(label) for label in branch.labels)
-                self.emit(depth + 1, f"{labels}:", branch)
+                self.emit(depth + 1, f"{labels}:", branch, children=branch.body)
                 self.stmts(depth + 2, branch.body)
             if s.else_body is not None:
                 self.emit(depth, "ELSE")
@@ -328,15 +334,15 @@ class Printer:
         elif isinstance(s, n.For):
             step = f" BY {expr(s.step)}" if s.step is not None else ""
             self.emit(depth, f"FOR {s.variable.name} := {expr(s.start)} TO {expr(s.end)}"
-                             f"{step} DO", s)
+                             f"{step} DO", s, children=s.body)
             self.stmts(depth + 1, s.body)
             self.emit(depth, "END_FOR;", s, end=True)
         elif isinstance(s, n.While):
-            self.emit(depth, f"WHILE {expr(s.condition)} DO", s)
+            self.emit(depth, f"WHILE {expr(s.condition)} DO", s, children=s.body)
             self.stmts(depth + 1, s.body)
             self.emit(depth, "END_WHILE;", s, end=True)
         elif isinstance(s, n.Repeat):
-            self.emit(depth, "REPEAT", s)
+            self.emit(depth, "REPEAT", s, children=s.body)
             self.stmts(depth + 1, s.body)
             self.emit(depth, f"UNTIL {expr(s.until)}")
             self.emit(depth, "END_REPEAT;", s, end=True)
@@ -354,7 +360,8 @@ class Printer:
     # -------------------------------------------------------------------- SFC
     def sfc_element(self, depth: int, e: n.Node) -> None:
         if isinstance(e, n.Step):
-            self.emit(depth, f"{'INITIAL_STEP' if e.initial else 'STEP'} {e.name.name}:", e)
+            self.emit(depth, f"{'INITIAL_STEP' if e.initial else 'STEP'} {e.name.name}:", e,
+                      children=e.actions)
             for a in e.actions:
                 self.emit_simple(depth + 1, _assoc(a), a)
             self.emit(depth, "END_STEP", e, end=True)
@@ -368,11 +375,11 @@ class Printer:
             if e.condition is not None:
                 self.emit(depth, f"{head} := {expr(e.condition)};", e)
             else:
-                self.emit(depth, f"{head}:", e)
+                self.emit(depth, f"{head}:", e, children=e.body)
                 self.stmts(depth + 1, e.body)
             self.emit(depth, "END_TRANSITION", e, end=True)
         elif isinstance(e, n.Action):
-            self.emit(depth, f"ACTION {e.name.name}:", e)
+            self.emit(depth, f"ACTION {e.name.name}:", e, children=e.body)
             self.stmts(depth + 1, e.body)
             self.emit(depth, "END_ACTION", e, end=True)
         else:
@@ -380,14 +387,15 @@ class Printer:
 
     # -------------------------------------------------------------------- configuration
     def configuration(self, c: n.Configuration) -> None:
-        self.emit(0, f"CONFIGURATION {c.name.name}", c)
+        self.emit(0, f"CONFIGURATION {c.name.name}", c, children=(*c.var_blocks, *c.resources))
         for block in c.var_blocks:
             self.var_block(1, block)
         for r in c.resources:
             if r.name is None:
                 self.resource_body(1, r)
                 continue
-            self.emit(1, f"RESOURCE {r.name.name} ON {r.processor}", r)
+            self.emit(1, f"RESOURCE {r.name.name} ON {r.processor}", r,
+                      children=(*r.var_blocks, *r.tasks, *r.programs))
             for block in r.var_blocks:
                 self.var_block(2, block)
             self.resource_body(2, r)

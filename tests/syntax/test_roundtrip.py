@@ -1,0 +1,98 @@
+"""The printer's law: parsing the printed text gives back the same AST (spans aside)."""
+
+from pathlib import Path
+
+import syntax_strategies as gen
+from hypothesis import HealthCheck, given, settings
+
+from stvm.syntax import format_source, parse, print_unit
+
+FIXTURES = Path(__file__).parent / "fixtures"
+_SETTINGS = settings(max_examples=200, deadline=None,
+                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+def _roundtrip(unit):
+    text = print_unit(unit)
+    result = parse(text)
+    assert not [d for d in result.diagnostics if d.is_error], (text, [d.message for d in result.diagnostics])
+    assert result.unit == unit, text
+
+
+@_SETTINGS
+@given(gen.units)
+def test_print_unit_when_any_parser_shaped_unit_then_parse_gives_it_back(unit):
+    _roundtrip(unit)
+
+
+@settings(max_examples=300, deadline=None)
+@given(gen.expressions(4))
+def test_print_unit_when_any_expression_then_precedence_survives(e):
+    from stvm.syntax import nodes as n
+
+    unit = n.CompilationUnit((n.Program(n.Ident("P"), (), (n.Assign(n.Name("x"), e),)),))
+    _roundtrip(unit)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(gen.statements(2))
+def test_print_unit_when_any_statement_then_parse_gives_it_back(stmt):
+    from stvm.syntax import nodes as n
+
+    _roundtrip(n.CompilationUnit((n.Program(n.Ident("P"), (), (stmt,)),)))
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(gen.var_blocks, gen.type_blocks)
+def test_print_unit_when_any_declarations_then_parse_gives_them_back(block, types):
+    from stvm.syntax import nodes as n
+
+    _roundtrip(n.CompilationUnit((types, n.FunctionBlock(n.Ident("F"), (block,), ()))))
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(gen.sfc_elements, gen.configurations)
+def test_print_unit_when_any_sfc_and_configuration_then_parse_gives_them_back(element, config):
+    from stvm.syntax import nodes as n
+
+    _roundtrip(n.CompilationUnit((n.Program(n.Ident("P"), (), (), n.Sfc((element,))), config)))
+
+
+def test_format_source_when_already_formatted_then_unchanged():
+    text = (FIXTURES / "all_constructs.st").read_text()
+    once, _ = format_source(text)
+    twice, _ = format_source(once)
+    assert once == twice
+
+
+def test_format_source_when_all_constructs_then_same_ast_as_source():
+    text = (FIXTURES / "all_constructs.st").read_text()
+    formatted, _ = format_source(text)
+    assert parse(formatted).unit == parse(text).unit
+
+
+def test_format_source_when_comments_then_every_comment_is_kept_in_order():
+    text = (FIXTURES / "all_constructs.st").read_text()
+    comments = [c.text for c in parse(text).comments]
+    formatted, _ = format_source(text)
+    assert [c.text for c in parse(formatted).comments] == comments
+
+
+def test_format_source_when_trailing_line_comment_then_stays_on_its_statement():
+    text = "PROGRAM P\nVAR x : INT; // counter\nEND_VAR\nx := x + 1; // step\nEND_PROGRAM\n"
+    formatted, _ = format_source(text)
+    assert "        x : INT; // counter\n" in formatted
+    assert "    x := x + 1; // step\n" in formatted
+
+
+def test_format_source_when_comment_before_statement_then_printed_above_it_indented():
+    text = "PROGRAM P\n(* first *)\nx := 1;\nIF x THEN\n// inside\ny := 2;\nEND_IF;\nEND_PROGRAM\n"
+    formatted, _ = format_source(text)
+    assert "    (* first *)\n    x := 1;" in formatted
+    assert "        // inside\n        y := 2;" in formatted
+
+
+def test_format_source_when_syntax_error_then_no_text_and_diagnostics():
+    formatted, diags = format_source("PROGRAM P x := ; END_PROGRAM")
+    assert formatted is None
+    assert [d.code.code for d in diags] == ["S0001"]
