@@ -15,6 +15,7 @@ from stvm.diagnostics import codes
 from stvm.semantics import constants as c
 from stvm.semantics import stdlib
 from stvm.semantics import types as t
+from stvm.semantics.exprs import HINTED, hint_of
 from stvm.semantics.model import (
     CallInfo,
     Param,
@@ -43,7 +44,7 @@ class CallMixin:
         return stdlib.fb_names()
 
     # ------------------------------------------------------------------ entry points
-    def call_expr(self: Resolver, e: n.Call, sc: Scope) -> t.Type:
+    def call_expr(self: Resolver, e: n.Call, sc: Scope, hint: t.Type | None = None) -> t.Type:
         key = e.callee.upper()
         pou = self.tables.pous.get(key)
         sym = sc.lookup(e.callee)
@@ -66,8 +67,7 @@ class CallMixin:
         if std is not None and std.kind == "FUNCTION_BLOCK":
             return self._not_a_function(e, sc, "function block")
         if std is not None:
-            typ = self.bind_std(e, e.args, std, sc)
-            return typ
+            return self.bind_std(e, e.args, std, sc, hint=hint)
         if key == "REF" and len(e.args) == 1 and isinstance(e.args[0], n.PositionalArg):
             arg = e.args[0].value
             typ = self.value(arg, sc)
@@ -280,8 +280,39 @@ class CallMixin:
         return CallInfo(pou, ordered, outs, sig, instance, negated)
 
     # ------------------------------------------------------------------ standard
+    def _std_arg_types(self: Resolver, std: StdFunction, bound: dict[str, n.Expr], sc: Scope,
+                       hint: t.Type | None) -> dict[str, t.Type]:
+        """Type the arguments of a standard call: first those whose type does not depend on
+        the context, then calls and operations with the context they get (a fixed parameter
+        type, the type the other arguments of their type variable have, or the result's)."""
+        ins = [p for p in std.params if p.direction != "OUT"]
+        out: dict[str, t.Type] = {}
+        later: list[str] = []
+        for name, arg in bound.items():
+            if type(arg) in HINTED:
+                later.append(name)
+            else:
+                out[name] = self.expr(arg, sc)
+        for name in later:
+            p = std.param(name) or (ins[-1] if ins else None)
+            h: t.Type | None = None
+            if p is not None and p.type not in t.GENERIC_FAMILIES:
+                h = t.elementary(p.type)
+            elif p is not None:
+                for other, typ in out.items():
+                    q = std.param(other) or ins[-1]
+                    if p.binds and q.binds == p.binds and hint_of(typ) is not None:
+                        h = hint_of(typ) if h is None else (t.common_type(h, typ) or h)
+                if h is None and p.binds and p.binds == std.returns_binds:
+                    h = hint
+            out[name] = self.expr(bound[name], sc, h)
+        return {name: out[name] for name in bound}
+
     def bind_std(self: Resolver, node: Any, args: tuple[n.Arg, ...], std: StdFunction,
-                 sc: Scope, instance: n.Expr | None = None) -> t.Type:
+                 sc: Scope, instance: n.Expr | None = None, hint: t.Type | None = None
+                 ) -> t.Type:
+        """Bind a standard call. ``hint``: the type the context expects of the result; it
+        types a result type variable bound by untyped literals only (``i := MAX(1, 2)``)."""
         ins = [p for p in std.params if p.direction != "OUT"]
         outs_p = [p for p in std.params if p.direction == "OUT"]
         positional = [p.name for p in ins]
@@ -304,7 +335,7 @@ class CallMixin:
                     self.value(target, sc)
                 return t.ERROR
         # type the arguments, pick the overload, then bind the type variables
-        arg_types = {name: self.expr(arg, sc) for name, arg in bound.items()}
+        arg_types = self._std_arg_types(std, bound, sc, hint)
         std = _choose_overload(std, arg_types)
         ins = [p for p in std.params if p.direction != "OUT"] or ins
 
@@ -329,8 +360,10 @@ class CallMixin:
             if p.type in t.GENERIC_FAMILIES:
                 key = group(name, p)
                 want = groups.get(key)
-                if want is None:  # literals only: the family's default
-                    want = _DEFAULT_FOR_FAMILY.get(p.type)
+                if want is None:  # literals only: the context's type, or the family default
+                    want = _literal_group_type(std, key, p, arg_types, param_of, group, hint)
+                    if want is None:
+                        want = _DEFAULT_FOR_FAMILY.get(p.type)
                     if want is None:
                         want = t.default_literal_type(typ) if isinstance(
                             typ, t.LiteralT) else t.base_of(typ)
@@ -373,10 +406,29 @@ class CallMixin:
                 folded = c.convert(v, concrete.get("IN", t.ERROR), ret)
                 if folded is not c.NOT_CONSTANT:
                     self.prog.constant[id(node)] = folded
-        sig = Signature(tuple(concrete.items()), ret)
+        # the concrete signature in declaration order (codegen passes the arguments in it)
+        sig = Signature(tuple(sorted(concrete.items(), key=lambda kv: _order(std, kv[0]))), ret)
         ordered = {nm: bound[nm] for nm in sorted(bound, key=lambda k: _order(std, k))}
         self.prog.call[id(node)] = CallInfo(std, ordered, outs, sig, instance, negated)
         return ret if ret is not None else t.ERROR
+
+
+def _literal_group_type(std: StdFunction, key: str, p: Param, arg_types: dict[str, t.Type],
+                        param_of: Any, group: Any, hint: t.Type | None) -> t.Type | None:
+    """The type of a type variable that only untyped literals bind: the context's ``hint``
+    when the variable is the result's, the hint belongs to the family and every literal of the
+    group fits it (``LIMIT(0, 5, 100)`` assigned to an INT is INT); else None."""
+    if hint is None or std.returns not in t.GENERIC_FAMILIES or not std.returns_binds:
+        return None
+    if key != std.returns_binds or not t.in_family(hint, p.type):
+        return None
+    for name, typ in arg_types.items():
+        q = param_of(name)
+        if q.type in t.GENERIC_FAMILIES and group(name, q) == key:
+            if not (isinstance(typ, t.LiteralT) and t.literal_fits(typ, hint)
+                    and t.in_family(hint, q.type)):
+                return None
+    return hint
 
 
 def _fits(typ: t.Type, p: Param) -> bool:

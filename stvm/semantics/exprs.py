@@ -43,6 +43,16 @@ _EPOCH = datetime.date(1970, 1, 1)
 _DAY_NS = 86_400 * 10**9
 
 
+#: expressions whose type may depend on the context (``expr``'s ``hint``)
+HINTED = frozenset({n.Call, n.Unary, n.Binary})
+
+
+def hint_of(typ: t.Type | None) -> t.Type | None:
+    """The context hint a type gives its operands and arguments: elementary types only."""
+    b = t.base_of(typ) if typ is not None else None
+    return b if isinstance(b, t.Elementary) else None
+
+
 class Scope:
     """Names visible in one POU (or the global scope when ``pou`` is None).
 
@@ -101,12 +111,18 @@ class ExprMixin:
     """Expression typing for :class:`~stvm.semantics.resolve.Resolver`."""
 
     # ------------------------------------------------------------------ entry points
-    def expr(self: Resolver, e: n.Expr, sc: Scope) -> t.Type:
-        """Type ``e`` on its own; may return LiteralT (the caller settles it)."""
+    def expr(self: Resolver, e: n.Expr, sc: Scope, hint: t.Type | None = None) -> t.Type:
+        """Type ``e`` on its own; may return LiteralT (the caller settles it).
+
+        ``hint`` is the type the context expects, when it has one: a generic standard call
+        whose type variable only literals bind takes it (``i := MAX(1, 2)`` is INT), and
+        operators pass it on to their operands. Nothing else looks at it."""
         method = getattr(self, "_e_" + type(e).__name__, None)
         if method is None:
             self.report(codes.NOT_A_VALUE, e.span, "this is not an expression")
             typ: t.Type = t.ERROR
+        elif hint is not None and type(e) in HINTED:
+            typ = method(e, sc, hint)
         else:
             typ = method(e, sc)
         self.prog.expr_type[id(e)] = typ
@@ -123,7 +139,7 @@ class ExprMixin:
     def use(self: Resolver, e: n.Expr, sc: Scope, expected: t.Type, what: str,
             code: Any = None) -> t.Type:
         """Type ``e`` where a value of ``expected`` is needed (assignment, parameter...)."""
-        return self.conform(e, self.expr(e, sc), expected, what, code)
+        return self.conform(e, self.expr(e, sc, hint_of(expected)), expected, what, code)
 
     def conform(self: Resolver, e: n.Expr, actual: t.Type, expected: t.Type, what: str,
                 code: Any = None) -> t.Type:
@@ -472,12 +488,12 @@ class ExprMixin:
             return t.ERROR
         return bt.target
 
-    def _e_Call(self: Resolver, e: n.Call, sc: Scope) -> t.Type:
-        return self.call_expr(e, sc)
+    def _e_Call(self: Resolver, e: n.Call, sc: Scope, hint: t.Type | None = None) -> t.Type:
+        return self.call_expr(e, sc, hint)
 
     # ------------------------------------------------------------------ operators
-    def _e_Unary(self: Resolver, e: n.Unary, sc: Scope) -> t.Type:
-        typ = self.expr(e.operand, sc)
+    def _e_Unary(self: Resolver, e: n.Unary, sc: Scope, hint: t.Type | None = None) -> t.Type:
+        typ = self.expr(e.operand, sc, hint)
         a = self.prog.constant.get(id(e.operand), NC)
         if isinstance(typ, t.LiteralT):
             if e.op == "NOT":  # NOT 16#FF: a bit string of the narrowest width that holds it
@@ -511,14 +527,24 @@ class ExprMixin:
         self.settle(e, typ)
         return typ
 
-    def _e_Binary(self: Resolver, e: n.Binary, sc: Scope) -> t.Type:
+    def _e_Binary(self: Resolver, e: n.Binary, sc: Scope, hint: t.Type | None = None
+                  ) -> t.Type:
         op = e.op
         if op in ("AND_THEN", "OR_ELSE"):
             self.use(e.left, sc, t.BOOL, f"operand of {op}", codes.INVALID_OPERAND)
             self.use(e.right, sc, t.BOOL, f"operand of {op}", codes.INVALID_OPERAND)
             return self._fold(e, t.BOOL, t.BOOL)
-        lt = self.expr(e.left, sc)
-        rt = self.expr(e.right, sc)
+        # the operands' context: the other operand's type, else (for an operator whose result
+        # has its operands' type) the context of the whole operation
+        outer = hint if op in _ARITH or op in _LOGIC else None
+        if op == "**":
+            outer = None
+        if type(e.left) in HINTED and type(e.right) not in HINTED:
+            rt = self.expr(e.right, sc, outer)
+            lt = self.expr(e.left, sc, hint_of(rt) or outer)
+        else:
+            lt = self.expr(e.left, sc, outer)
+            rt = self.expr(e.right, sc, hint_of(lt) or outer)
         if isinstance(lt, t.LiteralT) and isinstance(rt, t.LiteralT):
             return self._binary_literals(e, lt, rt)
         if isinstance(lt, t.ErrorT) or isinstance(rt, t.ErrorT):

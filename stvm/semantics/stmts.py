@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 from stvm.diagnostics import codes
 from stvm.semantics import types as t
 from stvm.semantics.constants import NOT_CONSTANT
+from stvm.semantics.exprs import hint_of
 from stvm.semantics.model import (
     EnumValueSymbol,
     FieldSymbol,
@@ -179,7 +180,7 @@ class StmtMixin:
             return values[:size] if folded else init
         if isinstance(init, n.StructInit):
             return self._struct_init(init, typ, sc)
-        vtype = self.expr(init, sc)
+        vtype = self.expr(init, sc, hint_of(typ))
         self.conform(init, vtype, typ, "initial value")
         v = self.prog.constant.get(id(init), NOT_CONSTANT)
         return init if v is NOT_CONSTANT else v
