@@ -5,7 +5,8 @@ with ``xp = NUMPY``; the flow level repeats the interval law of plant.flow_model
 operations). All instances share the configuration and therefore the valve dead times, so the
 command activation times are common; what differs per instance are commands, states and seeds.
 Instance k's sensor noise equals that of a single plant with seed ``seeds[k]``. Batch results
-follow the same model but need not be bit-identical to single runs: the hydraulic batch refreshes
+follow the same model (the flow batch also folds FCV activations into its intervals) but need
+not be bit-identical to single runs: the hydraulic batch refreshes
 its Jacobian when any instance needs it, and array math may round differently.
 """
 
@@ -259,16 +260,47 @@ class FlowBatch(BatchBase):
 
     def _advance(self, dt_ns: int) -> None:
         t, end = self.t_ns, self.t_ns + dt_ns
+        dcv, main_line, fcv = self._lines
         while t < end:
             dirs, main, ys = (ln.advance(t) for ln in self._lines)
             nxt = end
-            for ln in self._lines:
+            for ln in (dcv, main_line):
                 e = ln.next_event(t)
                 if e is not None and e < nxt:
                     nxt = e
-            self._interval((nxt - t) * 1e-9, dirs, main, ys)
+            # FCV targets activating inside the interval: a piecewise target schedule with
+            # common switch times (as in plant.flow_model)
+            T = (nxt - t) * 1e-9
+            sched = []
+            for te, new in fcv.take_before(nxt):
+                sched.append(((te - t) * 1e-9, ys))
+                ys = new
+            sched.append((T, ys))
+            self._interval(T, dirs, main, sched)
             t = nxt
         self.t_ns = end
+
+    def _swept_sched(self, y0: np.ndarray, sched: list[tuple[float, np.ndarray]],
+                     el: np.ndarray, t: np.ndarray,
+                     qcap: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Swept volume over [el, el + t] of the interval and the opening at el + t, for the
+        FCV target schedule ``sched`` (piece ends in s from the interval start); y0 is the
+        opening at el. Vector form of plant.flow_model.schedule_volume/schedule_opening."""
+        tau = self._tau
+        if len(sched) == 1:
+            ys = sched[0][1]
+            y = ys + (y0 - ys) * np.exp(-t / tau) if tau > 0 else ys
+            return self._swept(y0, ys, t, qcap), y
+        v = np.zeros(self.n)
+        y = y0
+        start = 0.0
+        for end, ys in sched:
+            a = np.maximum(start - el, 0.0)
+            d = np.maximum(np.minimum(end - el, t) - a, 0.0)  # time spent in this piece
+            v = v + self._swept(y, ys, d, qcap)
+            y = ys + (y - ys) * np.exp(-d / tau) if tau > 0 else np.where(d > 0, ys, y)
+            start = end
+        return v, y
 
     def _swept(self, y0: np.ndarray, ys: np.ndarray, t: np.ndarray,
                qcap: np.ndarray) -> np.ndarray:
@@ -292,7 +324,8 @@ class FlowBatch(BatchBase):
         return np.where(never, unsat(y0, ys, t), np.where(always, qcap * t,
                                                           np.where(falling, fall, rise)))
 
-    def _interval(self, T: float, dirs: np.ndarray, main: np.ndarray, ys: np.ndarray) -> None:
+    def _interval(self, T: float, dirs: np.ndarray, main: np.ndarray,
+                  sched: list[tuple[float, np.ndarray]]) -> None:
         q, D, lo, hi = self._q, self._D, self._lo, self._hi
         p = self._arm
         c23 = np.cos(q[:, 1] + q[:, 2])
@@ -315,7 +348,9 @@ class FlowBatch(BatchBase):
             qcap = self._q_th - (self._c_lp + g_leak) * self._p_cr
             y0 = self._y
             seg = rem.copy()
-            v = self._swept(y0, ys, seg, qcap) * on * (wsum > 0)
+            el = T - rem
+            v, y_end = self._swept_sched(y0, sched, el, seg, qcap)
+            v = v * on * (wsum > 0)
             dist = np.where(s > 0, hi - q, q - lo)
             with np.errstate(divide="ignore", invalid="ignore"):
                 cross = flowing & (v[:, None] * share / D > dist)
@@ -325,11 +360,12 @@ class FlowBatch(BatchBase):
                 lo_t, hi_t = np.zeros(self.n), seg.copy()
                 for _ in range(50):
                     mid = 0.5 * (lo_t + hi_t)
-                    ok = self._swept(y0, ys, mid, qcap) >= tgt
+                    ok = self._swept_sched(y0, sched, el, mid, qcap)[0] >= tgt
                     hi_t = np.where(ok, mid, hi_t)
                     lo_t = np.where(ok, lo_t, mid)
                 seg = np.where(np.isfinite(tgt), np.minimum(hi_t, seg), seg)
-                v = self._swept(y0, ys, seg, qcap) * on * (wsum > 0)
+                v, y_end = self._swept_sched(y0, sched, el, seg, qcap)
+                v = v * on * (wsum > 0)
             dq = share * v[:, None] / D
             if self._meter_in:
                 run = self._run_k * np.sqrt(np.abs(loads)) * seg[:, None]
@@ -348,8 +384,7 @@ class FlowBatch(BatchBase):
             vol["leakage"] += np.where(on, g_leak * ps_int, 0.0)
             vol["relief"] += np.where(on, v_pump_on - v - g_leak * ps_int, 0.0)
             vol["unloading"] += np.where(on, 0.0, self._q_unl * seg)
-            tau = self._tau
-            self._y = ys + (y0 - ys) * np.exp(-seg / tau) if tau > 0 else ys
+            self._y = y_end
             rem = rem - seg
         self._q = q
         self._qd = qd

@@ -149,6 +149,17 @@ class DelayLine:
             self.value = q.popleft()[1]
         return self.value
 
+    def take_before(self, t_ns: int) -> list[tuple[int, Any]]:
+        """Remove and return the queued (time, value) pairs due strictly before t_ns, in order;
+        ``value`` becomes the last of them."""
+        q = self._queue
+        out = []
+        while q and q[0][0] < t_ns:
+            out.append(q.popleft())
+        if out:
+            self.value = out[-1][1]
+        return out
+
     def next_event(self, t_ns: int) -> int | None:
         """Activation time of the next queued value after t_ns, if any."""
         q = self._queue

@@ -13,7 +13,7 @@ from tests.plant.helpers import ALL_COILS, FCV, J1_CCW, J2_UP, J3_DEC, MAIN, cou
 SEQ = [([J2_UP], 3.5, 0.9), ([J1_CCW], 5.0, 0.6), ([J3_DEC], 4.0, 1.2), ([], 0.0, 0.6)]
 
 
-@pytest.mark.parametrize("level,tol_deg", [("flow", 1e-6), ("hydraulic", 1e-3)])
+@pytest.mark.parametrize("level,tol_deg", [("flow", 1e-9), ("hydraulic", 1e-3)])
 def test_batch_when_same_commands_as_single_then_same_angles(level, tol_deg):
     q0 = np.radians([20.0, 0.0, -120.0])
     single = make_plant(level, seed=3)
@@ -43,3 +43,20 @@ def test_batch_when_instances_get_different_commands_then_they_diverge():
         batch.step(0.15)
     d = np.degrees(batch.q[:, 1])
     assert d[1] > d[0] > d[2] + 5.0
+
+
+def test_flow_batch_when_valve_command_changes_every_scan_and_stop_reached_then_matches_single():
+    # FCV activations inside the scan (folded into the interval) plus a stop hit mid-scan.
+    q0 = np.radians([20.0, 30.0, -120.0])
+    single = make_plant("flow", seed=3)
+    single.reset(q0)
+    batch = make_batch("flow", 2, seeds=[3, 4])
+    batch.reset(q0)
+    for k in range(12):
+        volts = 6.3 - 0.25 * k
+        for p in (single, batch):
+            p.set_outputs(outputs(J2_UP, J1_CCW), {FCV: counts(volts)})
+            p.step(0.15)
+    assert single.q[1] == pytest.approx(math.radians(45.0), abs=1e-12)  # J2 at its stop
+    assert np.allclose(batch.q, single.q[None, :], rtol=0.0, atol=math.radians(1e-9))
+    assert batch.volumes["actuators"][0] == pytest.approx(single.volumes["actuators"], rel=1e-12)
