@@ -1,6 +1,10 @@
 """Variables by path from Python: ``plc["Main.counter"]``, ``plc["Main.arr[3]"]``,
 ``plc["Main.pid.out"]``, ``plc["G_speed"]`` (a global), ``plc["%MW10"]`` (an address).
 
+Steps of a chart are reachable too, read-only: ``plc["Main.STATE3.X"]`` (BOOL, also spelled
+``Main.STATE3`` as in ST) and ``plc["Main.STATE3.T"]`` (TIME, ns), for a chart in a PROGRAM or
+in an FB instance (``Main.graph.STATE3.X``), so ``stvm run --watch`` and traces can follow steps.
+
 A path is resolved once to an :class:`Accessor` (cached by the PLC), using the semantic model
 for types and array bounds, so reading a traced variable every scan costs one attribute or
 list access. Writes convert to the variable's representation: REAL rounds to float32,
@@ -62,6 +66,23 @@ class Accessor:
             self.container[self.key] = v
         else:
             setattr(self.container, self.key, v)
+
+
+@dataclass(slots=True)
+class StepAccessor(Accessor):
+    """``step.X`` / ``step.T`` of one chart instance: ``container`` is its ChartRuntime,
+    ``key`` the step's index, ``flag`` "X" or "T". Read-only (the chart owns its steps)."""
+
+    flag: str = "X"
+
+    def get(self) -> Any:
+        if self.flag == "X":
+            return self.container.active[self.key]
+        return self.container.t(self.key)
+
+    def set(self, value: Any) -> None:
+        raise PathError(f"{self.path}: a step flag is read-only (use plc.sfc(...).reset() "
+                        f"or the chart's transitions)")
 
 
 def _view(ty: t.Type) -> str:
@@ -145,14 +166,49 @@ def resolve(plc: Any, path: str) -> Accessor:
         cur_obj, cur_type = plc.globals, t.FbT("<globals>")
         rest = segs
     acc: Accessor | None = None
-    for name, index in rest:
+    k = 0
+    while k < len(rest):
+        name, index = rest[k]
         if acc is not None:
             cur_obj, cur_type = acc.get(), acc.type
+        step = _step_accessor(prog, cur_obj, cur_type, name, rest[k + 1:], path)
+        if step is not None:
+            acc, used = step
+            k += used
+            if k < len(rest):
+                raise PathError(f"{path}: a step has only the flags .X and .T")
+            return acc
         acc = _member(plc, prog, cur_obj, cur_type, name, path)
         if index:
             acc = _index(acc, index, path)
+        k += 1
     assert acc is not None
     return acc
+
+
+def _step_accessor(prog: m.CheckedProgram, obj: Any, ty: t.Type, name: str,
+                   after: list[tuple[str, str]], path: str) -> tuple[Accessor, int] | None:
+    """(accessor, segments used) when ``name`` is a step of the chart of ``obj``'s POU."""
+    b = values.base(ty)
+    if not isinstance(b, t.FbT):
+        return None
+    pou = prog.pous.get(b.name.upper())
+    if pou is None or pou.sfc is None or name.upper() in pou.variables:
+        return None
+    keys = list(pou.sfc.steps)
+    if name.upper() not in keys:
+        return None
+    chart = getattr(obj, "_sfc", None)
+    if chart is None:
+        raise PathError(f"{path}: the chart of {pou.name} is not running")
+    flag, used = "X", 1
+    if after:
+        flag, idx = after[0][0].upper(), after[0][1]
+        if flag not in ("X", "T") or idx:
+            raise PathError(f"{path}: a step has only the flags .X and .T")
+        used = 2
+    ty_flag = t.BOOL if flag == "X" else t.TIME
+    return StepAccessor(path, ty_flag, chart, keys.index(name.upper()), flag=flag), used
 
 
 def _split(text: str) -> list[tuple[str, str]]:

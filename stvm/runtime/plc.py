@@ -206,11 +206,18 @@ class Plc:
             acc.set(v)
 
     def sfc(self, instance: str) -> Any:
-        """The chart runtime of a program instance (``.active_steps``, ``.is_active(name)``)."""
-        inst = self.instances.get(instance.upper())
+        """The chart runtime (``.active_steps``, ``.is_active(name)``) of a program instance
+        (``"Main"``) or of an FB instance by path (``"Main.graph"``, ``"Main.cells[2]"``)."""
+        inst = self.instances.get(instance.strip().upper())
+        if inst is None and "." in instance:
+            acc = access.resolve(self, instance)
+            b = getattr(acc.type, "name", None)
+            if b is not None and acc.address is None:
+                inst = acc.get()
         chart = getattr(inst, "_sfc", None)
         if chart is None:
-            raise access.PathError(f"{instance} is not a program instance with an SFC body")
+            raise access.PathError(f"{instance} is not a program or FB instance with an SFC "
+                                   f"body")
         return chart
 
     # ------------------------------------------------------------------ I/O and writes

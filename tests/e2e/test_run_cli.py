@@ -61,3 +61,26 @@ def test_run_when_compile_error_then_exit_1_with_diagnostic(tmp_path, capsys):
     src.write_text("PROGRAM Main\nVAR n : INT; END_VAR\nn := m + 1;\nEND_PROGRAM\n")
     assert main(["run", str(src)]) == 1
     assert "S4001" in capsys.readouterr().err
+
+
+_STEPS = """PROGRAM Main
+VAR n : INT; END_VAR
+n := n + 1;
+INITIAL_STEP STATE0: END_STEP
+STEP STATE3: END_STEP
+TRANSITION FROM STATE0 TO STATE3 := n >= 2; END_TRANSITION
+TRANSITION FROM STATE3 TO STATE0 := STATE3.T >= T#20ms; END_TRANSITION
+END_PROGRAM
+"""
+
+
+def test_run_when_watching_step_flags_then_prints_x_and_t_per_scan(tmp_path, capsys):
+    src = tmp_path / "steps.st"
+    src.write_text(_STEPS)
+    rc = main(["run", str(src), "--scans", "6", "--watch", "Main.STATE3.X",
+               "--watch", "Main.STATE3.T"])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert rc == 0
+    assert [ln.split("\t")[2:] for ln in lines[1:]] == [
+        ["FALSE", "0"], ["TRUE", "0"], ["TRUE", "10000000"], ["FALSE", "20000000"],
+        ["TRUE", "0"], ["TRUE", "10000000"]]
