@@ -92,6 +92,7 @@ class HydraulicBatch(BatchBase):
             a.relay_delay + a.dcv.dead_time,) * 3
         self._jac_every = cfg.numerics.jacobian_every
         self._jac_dv = cfg.numerics.jacobian_valve_change
+        self._dp_max = cfg.numerics.max_pressure_step
         self.reset()
 
     def reset(self, q0: np.ndarray | None = None) -> None:
@@ -114,6 +115,7 @@ class HydraulicBatch(BatchBase):
         self.t_ns = 0
         self.sensors.reset()
         self.jacobians = 0
+        self.fallbacks = 0
 
     def _command(self, dirs: np.ndarray, main: np.ndarray, y: np.ndarray) -> None:
         t = self.t_ns
@@ -141,12 +143,45 @@ class HydraulicBatch(BatchBase):
             self.t_ns += self._h_ns
 
     def _substep(self) -> None:
-        core, h, n = self.core, self.h, self.n
+        h, n = self.h, self.n
         v = self.valves
         for k in range(5):
             tgt = self._lines[k].advance(self.t_ns)
             v[k] = tgt + (v[k] - tgt) * self._lag[k]
         x = self.x
+        self._free = self._lock_modes(x, v)
+        changed = max(float(np.max(np.abs(a - b))) for a, b in zip(v, self._inv_valves,
+                                                                 strict=True))
+        lock_changed = any((a != b).any() for a, b in zip(self._free, self._inv_free,
+                                                          strict=True))
+        if self._inv is None or self._age >= self._jac_every or changed > self._jac_dv \
+                or lock_changed:
+            self._inv = self._inverse(x, v, self._free, h)
+            self._age = 0
+            self._inv_valves = [a.copy() for a in v]
+            self._inv_free = tuple(a.copy() for a in self._free)
+        self._age += 1
+        dx = h * np.einsum("nij,nj->ni", self._inv, self._stack(self._f, n))
+        dp = np.max(np.abs(dx[:, :9]), axis=1)
+        bad = ~np.isfinite(dp) | (dp > self._dp_max)
+        new = self._finish(x, dx, self._free)
+        if bad.any():
+            # deterministic fallback, as in the single model: the offending instances are
+            # redone as two half steps with fresh Jacobians (computed for all, then selected)
+            half = self._half_steps(x, v, 0.5 * h)
+            new = [np.where(bad, a, b) for a, b in zip(half, new, strict=True)]
+            self.fallbacks += int(bad.sum())
+            self._inv = None
+        self.x = new
+
+    @staticmethod
+    def _stack(f: list, n: int) -> np.ndarray:
+        return np.stack([np.broadcast_to(e, (n,)) for e in f], axis=1)
+
+    def _lock_modes(self, x: list[np.ndarray], v: list[np.ndarray]) -> tuple:
+        """Decide the hard-stop locks at the sub-step start (x's speeds of locked joints are
+        zeroed in place) and leave the right-hand side with those locks in ``self._f``."""
+        core, n = self.core, self.n
         ones = np.ones(n)
         f, _, tau = core.rhs(x, v, (ones, ones, ones))
         free = []
@@ -156,41 +191,48 @@ class HydraulicBatch(BatchBase):
                 (qi <= core.lo[i]) & (qdi <= 0.0) & (ai <= 0.0))
             x[12 + i] = np.where(lock, 0.0, qdi)
             free.append(np.where(lock, 0.0, 1.0))
-        self._free = (free[0], free[1], free[2])
+        frees = (free[0], free[1], free[2])
         if any((fr == 0.0).any() for fr in free):
-            core.set_accelerations(f, x, tau, self._free)
-        changed = max(float(np.max(np.abs(a - b))) for a, b in zip(v, self._inv_valves,
-                                                                 strict=True))
-        lock_changed = any((a != b).any() for a, b in zip(self._free, self._inv_free,
-                                                          strict=True))
-        if self._inv is None or self._age >= self._jac_every or changed > self._jac_dv \
-                or lock_changed:
-            J = np.zeros((n, N_STATE, N_STATE))
+            core.set_accelerations(f, x, tau, frees)
+        self._f = f
+        return frees
 
-            def add(i: int, j: int, value: np.ndarray | float) -> None:
-                J[:, i, j] += value
+    def _inverse(self, x: list[np.ndarray], v: list[np.ndarray], free: tuple,
+                 h: float) -> np.ndarray:
+        J = np.zeros((self.n, N_STATE, N_STATE))
 
-            core.jacobian(add, x, tuple(v), self._free)
-            self._inv = np.linalg.inv(np.eye(N_STATE) - h * J)
-            self._age = 0
-            self._inv_valves = [a.copy() for a in v]
-            self._inv_free = tuple(a.copy() for a in self._free)
-            self.jacobians += 1
-        self._age += 1
-        F = np.stack([np.broadcast_to(e, (n,)) for e in f], axis=1)
-        dx = h * np.einsum("nij,nj->ni", self._inv, F)
+        def add(i: int, j: int, value: np.ndarray | float) -> None:
+            J[:, i, j] += value
+
+        self.core.jacobian(add, x, tuple(v), free)
+        self.jacobians += 1
+        return np.linalg.inv(np.eye(N_STATE) - h * J)
+
+    def _finish(self, x: list[np.ndarray], dx: np.ndarray, free: tuple) -> list[np.ndarray]:
+        """x + dx with the pressure floor, locked joints held and stop crossings clamped."""
+        core = self.core
         new = [x[k] + dx[:, k] for k in range(N_STATE)]
         floor = core.oil.p_floor
         for k in range(9):
             new[k] = np.maximum(new[k], floor)
         for i in range(3):
-            fr = self._free[i]
+            fr = free[i]
             qn = np.where(fr == 0.0, x[9 + i], new[9 + i])
             qdn = np.where(fr == 0.0, 0.0, new[12 + i])
             hit = (qn > core.hi[i]) | (qn < core.lo[i])
             new[9 + i] = np.clip(qn, core.lo[i], core.hi[i])
             new[12 + i] = np.where(hit, 0.0, qdn)
-        self.x = new
+        return new
+
+    def _half_steps(self, x: list[np.ndarray], v: list[np.ndarray],
+                    hh: float) -> list[np.ndarray]:
+        cur = list(x)
+        for _ in range(2):
+            free = self._lock_modes(cur, v)
+            inv = self._inverse(cur, v, free, hh)
+            dx = hh * np.einsum("nij,nj->ni", inv, self._stack(self._f, self.n))
+            cur = self._finish(cur, dx, free)
+        return cur
 
 
 class FlowBatch(BatchBase):

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from plant import make_batch, make_plant
+from plant import PlantConfig, make_batch, make_plant
 from tests.plant.helpers import ALL_COILS, FCV, J1_CCW, J2_UP, J3_DEC, MAIN, counts, outputs
 
 SEQ = [([J2_UP], 3.5, 0.9), ([J1_CCW], 5.0, 0.6), ([J3_DEC], 4.0, 1.2), ([], 0.0, 0.6)]
@@ -60,3 +60,21 @@ def test_flow_batch_when_valve_command_changes_every_scan_and_stop_reached_then_
     assert single.q[1] == pytest.approx(math.radians(45.0), abs=1e-12)  # J2 at its stop
     assert np.allclose(batch.q, single.q[None, :], rtol=0.0, atol=math.radians(1e-9))
     assert batch.volumes["actuators"][0] == pytest.approx(single.volumes["actuators"], rel=1e-12)
+
+
+def test_hydraulic_batch_when_sub_steps_exceed_pressure_jump_then_halves_them_like_single():
+    # A 2 bar limit makes the valve-opening transients take the fallback (two half steps).
+    cfg = PlantConfig().with_changes(numerics={"max_pressure_step": 2e5})
+    q0 = np.radians([20.0, 0.0, -120.0])
+    single = make_plant("hydraulic", cfg, seed=3)
+    single.reset(q0)
+    batch = make_batch("hydraulic", 2, cfg, seeds=[3, 4])
+    batch.reset(q0)
+    for coils, volts, scans in [([J2_UP], 3.5, 3), ([J1_CCW], 5.0, 2), ([J3_DEC], 8.0, 2)]:
+        for p in (single, batch):
+            p.set_outputs(outputs(*coils), {FCV: counts(volts)})
+            for _ in range(scans):
+                p.step(0.15)
+    assert single.fallbacks > 0
+    assert batch.fallbacks == 2 * single.fallbacks
+    assert np.allclose(batch.q, single.q[None, :], rtol=0.0, atol=math.radians(1e-6))
