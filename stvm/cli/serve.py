@@ -79,16 +79,17 @@ def run(args: argparse.Namespace) -> int:
             print(render_text(d), file=sys.stderr)
         return EXIT_USER_ERROR
     plc = project.start()
+    hooks = []
     if args.plant != "none":
         from plant.manipulator import make_plant
 
-        plc.add_io(PlantHook(make_plant(args.plant, seed=args.seed)))
+        hooks.append(PlantHook(make_plant(args.plant, seed=args.seed)))
     try:
         protection = load_write_protection(args.write_protect) if args.write_protect else None
     except (OSError, ValueError) as exc:
         print(f"stvm serve: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    target = PlcTarget(plc)
+    target = PlcTarget(plc, hooks)
     host = ScanHost(target, period_s=target.period_s / args.speed)
     rmap = RegisterMap.for_profile(plc.memory.profile, protection)
     server = ModbusServer(host, rmap, unit_ids=unit_ids)

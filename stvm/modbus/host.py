@@ -14,6 +14,11 @@ When the PLC is waiting for its next period (no scan holds the image lock), a wr
 at once on the caller's thread, so its reply does not wait a 150 ms period nor a thread switch;
 while a scan runs, the write is queued and the host applies it right after that scan.
 
+In STOP and FAULT the program does not run, but the plant does not freeze: every period the
+host runs an *idle tick* (:meth:`ScanTarget.idle`): outputs in their safe state (all off), inputs
+latched (so the HMI keeps seeing live values), the plant integrated over the period (a loaded
+joint keeps drifting under gravity and leakage, as a real machine does while its PLC is stopped).
+
 The host runs whatever :class:`ScanTarget` it is given: the real ``stvm.runtime.plc.Plc`` wrapped
 with a plant (``stvm.cli.serve``), or a plain Python scan function over a real MemoryImage
 (:class:`FunctionTarget`, used by tests and the benchmark).
@@ -40,27 +45,40 @@ class ScanTarget(Protocol):
     def scan(self) -> None:
         """Run one scan (latch inputs, run the tasks, publish outputs). Raise to fault."""
 
+    # Optional: ``idle()`` -- one tick without the program (STOP, FAULT): outputs off, inputs
+    # latched, the plant integrated. A target without it simply has nothing to move.
+
 
 class FunctionTarget:
     """A scan target made of a Python function ``fn(memory)``: a real scan over the real
     memory image, written in Python instead of ST (tests, benchmarks)."""
 
     def __init__(self, fn: Callable[[MemoryImage], None],
-                 memory: MemoryImage | None = None) -> None:
+                 memory: MemoryImage | None = None,
+                 idle: Callable[[MemoryImage], None] | None = None) -> None:
         self.memory = memory or MemoryImage("twido")
         self._fn = fn
+        self._idle = idle
 
     def scan(self) -> None:
         self._fn(self.memory)
+
+    def idle(self) -> None:
+        """Outputs to their safe state, then the optional ``idle(memory)`` (a plant stub)."""
+        self.memory.clear_outputs()
+        if self._idle is not None:
+            self._idle(self.memory)
 
 
 class ScanHost:
     """Owns ``target.memory``; runs scans paced at ``period_s``; applies queued writes.
 
-    ``start()`` launches the host thread (RUN), ``stop_plc()``/``run_plc()`` switch the PLC
-    between STOP and RUN while the thread keeps applying writes, ``close()`` ends the thread.
-    ``step(n)`` runs n scans synchronously (only while the thread is not started), so tests can
-    drive the same host deterministically.
+    The host starts in RUN (as ``project.start()`` leaves a Plc). ``start()`` launches the host
+    thread, ``start(run=False)`` in STOP; ``stop_plc()``/``run_plc()`` switch between STOP and
+    RUN; ``close()`` ends the thread. Every period is one tick: a scan in RUN, an idle tick
+    (outputs off, inputs latched, plant moving, no program) in STOP and FAULT. ``step(n)`` runs
+    n ticks synchronously (only while the thread is not started), so tests can drive the same
+    host deterministically.
     """
 
     def __init__(self, target: ScanTarget, period_s: float = 0.15,
@@ -71,8 +89,9 @@ class ScanHost:
         self.memory = target.memory
         self.period_s = period_s
         self.status = status or StatusBlock(len(self.memory.words) - StatusBlock.SIZE)
-        self.state = STATE_STOP
+        self.state = STATE_RUN
         self.scan_count = 0
+        self.idle_ticks = 0  # ticks without the program (STOP, FAULT)
         self.last_scan_us = 0
         self.max_scan_us = 0
         self.overruns = 0
@@ -82,8 +101,6 @@ class ScanHost:
         self._busy = threading.Lock()  # held while a scan or a drain touches the image
         self._thread: threading.Thread | None = None
         self._closing = False
-        self._want_run = True
-        self._published_state = self.state
         self._write_status()
         self._snapshot = self.memory.snapshot(0)
 
@@ -115,8 +132,8 @@ class ScanHost:
     def start(self, run: bool = True) -> None:
         if self._thread is not None:
             raise RuntimeError("scan host already started")
-        self._want_run = run
-        self.state = STATE_RUN if run else STATE_STOP
+        if not run:
+            self.stop_plc()
         self._thread = threading.Thread(target=self._loop, name="stvm-scan-host", daemon=True)
         self._thread.start()
 
@@ -130,24 +147,43 @@ class ScanHost:
         with self._busy:
             self._drain()
 
-    def run_plc(self) -> None:
-        """STOP -> RUN (a FAULT is cleared by a run command, as a PLC's "Run" after a halt)."""
-        with self._cond:
-            self._want_run = True
-            self.fault = None if self.state == STATE_FAULT else self.fault
-            self.state = STATE_RUN
-            self._cond.notify()
-        if self._thread is None:
-            self._publish()
+    def run_plc(self) -> bool:
+        """STOP -> RUN. Refused (returns False) in FAULT: a fault is cleared by a restart."""
+        with self._busy:
+            return self._run_locked()
 
     def stop_plc(self) -> None:
+        """RUN -> STOP: the program no longer runs, outputs go to their safe state, the plant
+        keeps moving (idle ticks). In FAULT it stays FAULT."""
+        with self._busy:
+            self._stop_locked()
+
+    def _run_locked(self) -> bool:
+        if self.state == STATE_FAULT:
+            return False
+        if self.state == STATE_STOP:
+            run = getattr(self.target, "run", None)
+            if run is not None:
+                run()
+            self.state = STATE_RUN
+            self._changed()
+        return True
+
+    def _stop_locked(self) -> None:
+        if self.state == STATE_RUN:
+            stop = getattr(self.target, "stop", None)
+            if stop is not None:
+                stop()
+            else:
+                self.memory.clear_outputs()
+            self.state = STATE_STOP
+            self._changed()
+
+    def _changed(self) -> None:
+        """Publish a state change at once and wake the host thread (image lock held)."""
+        self._publish()
         with self._cond:
-            self._want_run = False
-            if self.state == STATE_RUN:
-                self.state = STATE_STOP
             self._cond.notify()
-        if self._thread is None:
-            self._publish()
 
     def __enter__(self) -> ScanHost:
         return self
@@ -157,13 +193,32 @@ class ScanHost:
 
     # --- scanning --------------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
-        """Run ``n`` scans now (writes queued before each scan are applied first)."""
+        """Run ``n`` ticks now (writes queued before each are applied first): scans in RUN,
+        idle ticks in STOP and FAULT."""
         if self._thread is not None:
             raise RuntimeError("step() drives a host whose thread is not started")
         for _ in range(n):
             with self._busy:
                 self._drain()
-                self._scan_once()
+                self._tick_once()
+
+    def _tick_once(self) -> None:
+        if self.state == STATE_RUN:
+            self._scan_once()
+        else:
+            self._idle_once()
+
+    def _idle_once(self) -> None:
+        idle = getattr(self.target, "idle", None)
+        if idle is not None:
+            try:
+                idle()
+            except Exception as exc:  # noqa: BLE001 - a plant failure stops the PLC, never the host
+                self.fault = getattr(exc, "fault", exc)
+                self.state = STATE_FAULT
+                self.memory.clear_outputs()
+        self.idle_ticks += 1
+        self._publish()
 
     def _scan_once(self) -> None:
         t0 = time.perf_counter_ns()
@@ -183,28 +238,23 @@ class ScanHost:
         next_tick = time.monotonic()
         while True:
             with self._cond:
-                while (not self._closing and not self._pending
-                       and self._published_state == self.state):
+                while not self._closing and not self._pending:
                     wait = next_tick - time.monotonic()
-                    if self.state == STATE_RUN and wait <= 0:
+                    if wait <= 0:
                         break
-                    self._cond.wait(None if self.state != STATE_RUN else wait)
+                    self._cond.wait(wait)
                 if self._closing:
                     return
             with self._busy:
                 self._drain()
-                if self._published_state != self.state:  # RUN/STOP switched: show it at once
-                    self._publish()
-                now = time.monotonic()
-                if self.state == STATE_RUN and now >= next_tick:
-                    self._scan_once()
+                if time.monotonic() >= next_tick:
+                    run = self.state == STATE_RUN
+                    self._tick_once()
                     next_tick += self.period_s
-                    if time.monotonic() > next_tick:  # the scan (or the host) overran its period
+                    if run and time.monotonic() > next_tick:  # overran its period
                         self.overruns += 1
                         next_tick = time.monotonic() + self.period_s
                         self._publish()
-                elif self.state != STATE_RUN:
-                    next_tick = time.monotonic()
 
     def _drain(self) -> None:
         """Apply every queued request, each whole, then publish once."""
@@ -228,7 +278,6 @@ class ScanHost:
                     fut.set_exception(exc)
 
     def _publish(self) -> None:
-        self._published_state = self.state
         self._write_status()
         self._snapshot = self.memory.snapshot(self.scan_count)
 

@@ -3,11 +3,14 @@
 :class:`PlantHook` is the Plc's I/O hook for a ``plant`` model: before the tasks it latches the
 plant's potentiometer counts (and discrete inputs) into %IW/%I; after them it hands the %Q/%QW
 image to the plant and lets it integrate over the tick. :class:`PlcTarget` is the
-:class:`~stvm.modbus.host.ScanTarget` over a Plc: one host scan is one Plc tick.
+:class:`~stvm.modbus.host.ScanTarget` over a Plc: one host scan is one Plc tick; in STOP and
+FAULT an idle tick runs the same hooks around no program, with the outputs in their safe state
+(the Plc's public API only: ``scan``, ``stop``, ``run``, ``memory``, ``tick_ns``).
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any
 
 
@@ -31,11 +34,19 @@ class PlantHook:
 
 
 class PlcTarget:
-    """One scan of the host = one tick of the Plc (which raises PlcFault when it faults)."""
+    """One scan of the host = one tick of the Plc (which raises PlcFault when it faults).
 
-    def __init__(self, plc: Any) -> None:
+    ``hooks`` are I/O hooks (e.g. a :class:`PlantHook`) registered with the Plc here; the
+    target keeps them so that an idle tick (STOP, FAULT) can run them without the program.
+    A hook added to the Plc directly with ``plc.add_io`` runs in scans only.
+    """
+
+    def __init__(self, plc: Any, hooks: Iterable[Any] = ()) -> None:
         self.plc = plc
         self.memory = plc.memory
+        self.hooks = list(hooks)
+        for hook in self.hooks:
+            plc.add_io(hook)
 
     @property
     def period_s(self) -> float:
@@ -43,3 +54,18 @@ class PlcTarget:
 
     def scan(self) -> None:
         self.plc.scan(1)
+
+    def idle(self) -> None:
+        """STOP or FAULT: outputs off, inputs latched, the plant integrated over one tick."""
+        plc = self.plc
+        self.memory.clear_outputs()
+        for hook in self.hooks:
+            hook.on_inputs(plc)
+        for hook in self.hooks:
+            hook.on_outputs(plc, plc.tick_ns)
+
+    def stop(self) -> None:
+        self.plc.stop()  # RUN -> STOP, outputs cleared
+
+    def run(self) -> None:
+        self.plc.run()  # STOP -> RUN, %S13 set for the first scan

@@ -1,0 +1,115 @@
+"""The soft PLC's RUN/STOP/FAULT over the scan host: the plant keeps moving with safe outputs
+while the program is stopped; an ST Plc and a small plant model behind a real host."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from stvm.modbus.host import ScanHost
+from stvm.modbus.plc_target import PlantHook, PlcTarget
+from stvm.modbus.register_map import status_registers_for
+from stvm.project import load_source
+from stvm.runtime.memory import StoreWrite
+
+# The valve %QX0.6 lifts a load; with it off the load sinks (gravity, leakage). %IW1.0 is the
+# position sensor. The program counts its scans in %MW10 and faults (division by zero) when
+# the HMI writes 1 to %MW20.
+ST_LIFT = """
+PROGRAM Main
+    VAR
+        valve AT %QX0.6 : BOOL;
+        pos AT %IW1.0 : INT;
+        seen AT %MW11 : INT;
+        n AT %MW10 : INT;
+        trip AT %MW20 : INT;
+        zero : INT;
+        q : INT;
+    END_VAR
+    n := n + 1;
+    seen := pos;
+    valve := TRUE;
+    IF trip = 1 THEN
+        q := 10 / zero;
+    END_IF;
+END_PROGRAM
+"""
+
+
+class LoadPlant:
+    """A load on a valve: rises 1000 counts/s while %QX0.6 is on, sinks 100 counts/s when off."""
+
+    def __init__(self) -> None:
+        self.pos = 2000.0
+        self.valve = False
+        self.t = 0.0
+        self.steps = 0
+
+    def analog_inputs(self) -> dict[str, int]:
+        return {"%IW1.0": int(self.pos)}
+
+    def digital_inputs(self) -> dict[str, bool]:
+        return {}
+
+    def set_outputs(self, digital: dict[str, bool], analog: dict[str, int]) -> None:
+        self.valve = bool(digital.get("%QX0.6", False))
+
+    def step(self, dt: float) -> None:
+        self.pos = min(4095.0, max(0.0, self.pos + (1000.0 if self.valve else -100.0) * dt))
+        self.t += dt
+        self.steps += 1
+
+
+def make_host() -> tuple[ScanHost, LoadPlant]:
+    plc = load_source(ST_LIFT).start(cycle="T#100ms")
+    plant = LoadPlant()
+    target = PlcTarget(plc, [PlantHook(plant)])
+    return ScanHost(target, period_s=0.01), plant
+
+
+def test_host_when_stopped_then_plant_moves_with_outputs_off_and_inputs_latched() -> None:
+    host, plant = make_host()
+    host.step(5)
+    assert plant.valve and plant.pos == pytest.approx(2500.0)
+    n_run = host.memory["%MW10"]
+    assert n_run == 5
+    host.stop_plc()
+    host.step(10)  # 1 s of STOP
+    assert not plant.valve  # safe state: every output off
+    assert host.memory["%QX0.6"] is False
+    assert plant.pos == pytest.approx(2400.0)  # it sank for 1 s
+    assert plant.steps == 15
+    # the HMI sees the live sensor, latched at the start of the last tick (10 counts ago)
+    assert host.snapshot.read("%IW1.0") == int(plant.pos) + 10
+    assert host.memory["%MW10"] == n_run  # the program did not run
+    assert host.idle_ticks == 10 and host.scan_count == 5
+    host.run_plc()
+    host.step(1)
+    assert plant.valve and host.memory["%MW10"] == n_run + 1
+    assert host.memory["%MW11"] == int(plant.pos - 100)  # the scan read the latched input
+
+
+def test_host_when_faulted_then_plant_keeps_moving_with_outputs_off() -> None:
+    host, plant = make_host()
+    host.step(2)
+    host.submit([StoreWrite("words", 20, (1,))]).result(1)
+    host.step(1)
+    st = status_registers_for(host.snapshot.words, host.status)
+    assert st["state"] == "FAULT" and st["fault_code"] == 1001
+    before = plant.pos
+    host.step(5)
+    assert not plant.valve and plant.pos == pytest.approx(before - 50.0)
+    assert host.snapshot.read("%IW1.0") == int(plant.pos) + 10
+
+
+def test_host_thread_when_stopped_then_idle_ticks_paced() -> None:
+    host, plant = make_host()
+    host.start(run=False)
+    try:
+        time.sleep(0.2)
+        assert host.scan_count == 0 and 8 <= host.idle_ticks <= 30
+        assert plant.steps == host.idle_ticks and not plant.valve
+        assert status_registers_for(host.snapshot.words, host.status)["state"] == "STOP"
+    finally:
+        host.close()
