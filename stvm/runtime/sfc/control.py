@@ -22,13 +22,21 @@ standard's block, where R feeds only the flip-flops' R1 inputs.
 
 Times are integer nanoseconds on the scan clock. Delays compare with ``>=`` and limits with
 ``<``, so ``D(T#1s)`` on a 150 ms scan starts in the first scan with ``step.T >= 1 s`` (1.05 s).
+
+An action none of whose associated steps is active or just deactivated, and that holds nothing
+stored, has every input FALSE: its Q is FALSE and its state does not change. The engine relies
+on that to run :func:`evaluate` only for the actions that can be active (see :mod:`.engine`).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 
 from stvm.runtime.sfc.model import Duration
+
+#: One association as the engine keeps it: (step index, qualifier, duration or None).
+Assoc = tuple[int, str, "Duration | None"]
 
 
 def duration_ns(value: Duration | None) -> int:
@@ -40,9 +48,11 @@ def duration_ns(value: Duration | None) -> int:
 
 @dataclass(slots=True)
 class ActionState:
-    """The memory of one action's control block between scans."""
+    """The memory of one action's control block between scans; ``q`` and ``a`` are the
+    action's ``.Q`` and ``.A`` flags after the last scan."""
 
     q: bool = False
+    a: bool = False
     s_ff: bool = False
     sd_ff: bool = False
     sd_since: int = 0
@@ -53,77 +63,68 @@ class ActionState:
     sl_time: int = 0
 
     def clear(self) -> None:
-        self.q = self.s_ff = self.sd_ff = self.ds_ff = self.sl_ff = False
+        self.q = self.a = self.s_ff = self.sd_ff = self.ds_ff = self.sl_ff = False
         self.sd_since = self.sd_time = self.sl_since = self.sl_time = 0
 
-
-@dataclass(slots=True)
-class StepView:
-    """What action control needs to know of one step in the current scan."""
-
-    active: bool
-    activated: bool  # became active in this scan (including re-entry by a loop transition)
-    deactivated: bool  # was active at the start of the scan and is not any more
-    elapsed: int  # step.T in ns
+    @property
+    def stored(self) -> bool:
+        return self.s_ff or self.sd_ff or self.ds_ff or self.sl_ff
 
 
-class ActionInputs:
-    """The qualifier inputs of one action in one scan, gathered over its associations."""
+def evaluate(state: ActionState, assocs: Sequence[Assoc], active: Sequence[bool],
+             activated: Collection[int], deactivated: Collection[int],
+             elapsed: Callable[[int], int], now: int) -> bool:
+    """Fold the action's associations into its qualifier inputs, advance its flip-flops and
+    timers to ``now``, and return (and store in ``state.q``) its new Q.
 
-    __slots__ = ("plain", "reset", "set", "sd", "ds", "sl")
-
-    def __init__(self) -> None:
-        self.plain = False  # N, L, D, P, P1, P0: the unstored part of Q
-        self.reset = False
-        self.set = False
-        self.sd: int | None = None  # the delay of an SD association whose step is active
-        self.ds = False  # a DS association whose step has been active for its delay
-        self.sl: int | None = None
-
-    def add(self, qualifier: str, duration: Duration | None, step: StepView) -> None:
-        """Fold one association into the inputs."""
+    ``active``: every step's state after this scan's clearing; ``activated``: the steps that
+    became active in this scan (re-entry included); ``deactivated``: the steps active at the
+    start of the scan and not any more; ``elapsed(i)``: ``step.T`` of step ``i``.
+    """
+    plain = reset = set_ = ds = False
+    sd: int | None = None  # the delay of the first SD association whose step is active
+    sl: int | None = None
+    for step, qualifier, duration in assocs:
         if qualifier == "P0":
-            self.plain |= step.deactivated
-            return
-        if not step.active:
-            return
+            plain |= step in deactivated
+            continue
+        if not active[step]:
+            continue
         if qualifier == "N":
-            self.plain = True
-        elif qualifier in ("P", "P1"):
-            self.plain |= step.activated
+            plain = True
+        elif qualifier == "P" or qualifier == "P1":
+            plain |= step in activated
         elif qualifier == "L":
-            self.plain |= step.elapsed < duration_ns(duration)
+            plain |= elapsed(step) < duration_ns(duration)
         elif qualifier == "D":
-            self.plain |= step.elapsed >= duration_ns(duration)
+            plain |= elapsed(step) >= duration_ns(duration)
         elif qualifier == "R":
-            self.reset = True
+            reset = True
         elif qualifier == "S":
-            self.set = True
+            set_ = True
         elif qualifier == "SD":
-            if self.sd is None:
-                self.sd = duration_ns(duration)
+            if sd is None:
+                sd = duration_ns(duration)
         elif qualifier == "DS":
-            self.ds |= step.elapsed >= duration_ns(duration)
+            ds |= elapsed(step) >= duration_ns(duration)
         elif qualifier == "SL":
-            if self.sl is None:
-                self.sl = duration_ns(duration)
+            if sl is None:
+                sl = duration_ns(duration)
         else:  # pragma: no cover - ChartDef.resolve rejects unknown qualifiers
             raise AssertionError(qualifier)
-
-
-def update(state: ActionState, inputs: ActionInputs, now: int) -> bool:
-    """Advance one action's flip-flops and timers to ``now`` and return its new Q."""
-    if inputs.set:
+    if set_:
         state.s_ff = True
-    if inputs.sd is not None and not state.sd_ff:
-        state.sd_ff, state.sd_since, state.sd_time = True, now, inputs.sd
-    if inputs.ds:
+    if sd is not None and not state.sd_ff:
+        state.sd_ff, state.sd_since, state.sd_time = True, now, sd
+    if ds:
         state.ds_ff = True
-    if inputs.sl is not None and not state.sl_ff:
-        state.sl_ff, state.sl_since, state.sl_time = True, now, inputs.sl
-    if inputs.reset:  # reset-dominant: whatever was set above in this scan is cleared too
+    if sl is not None and not state.sl_ff:
+        state.sl_ff, state.sl_since, state.sl_time = True, now, sl
+    if reset:  # reset-dominant: whatever was set above in this scan is cleared too
         state.s_ff = state.sd_ff = state.ds_ff = state.sl_ff = False
     sd_act = state.sd_ff and now - state.sd_since >= state.sd_time
     sl_act = state.sl_ff and now - state.sl_since < state.sl_time
-    state.q = inputs.plain or state.s_ff or sd_act or state.ds_ff or sl_act
-    return state.q
+    q = plain or state.s_ff or sd_act or state.ds_ff or sl_act
+    state.a = q or state.q  # .A: active, or the scan in which Q falls (the final scan)
+    state.q = q
+    return q

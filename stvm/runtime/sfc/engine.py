@@ -23,6 +23,13 @@ The first scan after a cold start or a reset is the initial step's activation sc
 3 are skipped, so the initial step's actions run once (its P action fires) before any of its
 transitions is tested, as for every other step.
 
+Cost: a scan tests only the transitions leaving active steps (a per-step list, in evaluation
+order, built once) and evaluates only the actions that can be active: those associated with an
+active step, the P0 actions of the steps just left, and the actions holding a stored flag or
+whose Q or A was TRUE after the last scan. Every BOOL action is still written in every scan
+(its variable is the action's Q, as matiec writes it), in declaration order, interleaved with the
+bodies as before.
+
 CODESYS orders a cycle the other way round (actions of the current steps first, then the
 transition check), so there a new step's actions run one scan later, and an action body is
 called one extra time, with its Q FALSE, in the scan after it becomes inactive. stvm makes no
@@ -33,8 +40,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from stvm.runtime.sfc.control import ActionInputs, ActionState, StepView, update
-from stvm.runtime.sfc.model import ChartDef, ResolvedChart
+from stvm.runtime.sfc.control import ActionState, Assoc, evaluate
+from stvm.runtime.sfc.model import ChartDef, ResolvedChart, ResolvedTransition
 
 
 class ChartRuntime:
@@ -58,14 +65,34 @@ class ChartRuntime:
         self._since: list[int] = [0] * n  # activation time of each step
         self._frozen: list[int] = [0] * n  # step.T kept after deactivation
         self._actions = [ActionState() for _ in resolved.definition.actions]
-        self._by_action: list[list[tuple[int, str, object]]] = [[] for _ in self._actions]
+        by_action: list[list[Assoc]] = [[] for _ in self._actions]
+        of_step: list[set[int]] = [set() for _ in range(n)]  # actions a step can make active
+        p0_of_step: list[set[int]] = [set() for _ in range(n)]  # ... once it is deactivated
         for a in resolved.associations:
-            self._by_action[a.action].append((a.step, a.qualifier, a.duration))
+            by_action[a.action].append((a.step, a.qualifier, a.duration))
+            (p0_of_step if a.qualifier == "P0" else of_step)[a.step].add(a.action)
+        self._of_step = tuple(frozenset(s) for s in of_step)
+        self._p0_of_step = tuple(frozenset(s) for s in p0_of_step)
+        # one row per action, in declaration order: what a scan needs to control and run it
+        self._rows = tuple(
+            (i, tuple(by_action[i]), state, action.body, action.setter)
+            for i, (state, action) in enumerate(zip(self._actions, resolved.definition.actions,
+                                                    strict=True)))
+        # the transitions leaving each step, in evaluation order (positions in chart.order)
+        self._order: tuple[ResolvedTransition, ...] = resolved.order
+        out: list[list[int]] = [[] for _ in range(n)]
+        for pos, tr in enumerate(resolved.order):
+            for s in tr.sources:
+                out[s].append(pos)
+        self._out = tuple(tuple(o) for o in out)
+        self._on_steps: set[int] = set()  # the active steps, as indices
+        self._stored: set[int] = set()  # actions holding a stored flag (S, SD, DS, SL)
+        self._lit: set[int] = set()  # actions whose Q or A was TRUE after the last scan
         self.now = 0
         self.scans = 0
         self.fired: tuple[int, ...] = ()
         self._initialising = True
-        self.active[resolved.initial] = True
+        self._set_step(resolved.initial, True)
 
     # ------------------------------------------------------------------ reading
     @property
@@ -119,71 +146,129 @@ class ChartRuntime:
             return
         if d.reset_flag is not None and d.reset_flag():
             self._to_initial_situation()
-        before = list(self.active)
-        reentered: set[int] = set()
         if self._initialising:
             self._initialising = False
             initial = self.chart.initial
             self._since[initial] = now
-            before[initial] = False  # so that it counts as activated in this scan
             self.fired = ()
-        else:
-            self.fired = self._clear(now, reentered)
-        self._control(before, reentered, now)
+            self._control((initial,), (), now)
+            return
+        activated, deactivated = self._clear(now)
+        self._control(activated, deactivated, now)
 
     # ------------------------------------------------------------------ internals
+    def _set_step(self, step: int, on: bool) -> None:
+        self.active[step] = on
+        if on:
+            self._on_steps.add(step)
+        else:
+            self._on_steps.discard(step)
+
     def _to_initial_situation(self) -> None:
-        for i, on in enumerate(self.active):
-            if on:
-                self._frozen[i] = self.now - self._since[i]
+        for i in self._on_steps:
+            self._frozen[i] = self.now - self._since[i]
             self.active[i] = False
-        self.active[self.chart.initial] = True
+        self._on_steps.clear()
+        self._set_step(self.chart.initial, True)
         self._since[self.chart.initial] = self.now
         self._initialising = True
+        self._stored.clear()
+        self._lit.clear()
         for state, action in zip(self._actions, self.definition.actions, strict=True):
             state.clear()
             if action.setter is not None:
                 action.setter(False)
 
-    def _clear(self, now: int, reentered: set[int]) -> tuple[int, ...]:
+    def _clear(self, now: int) -> tuple[Iterable[int], Iterable[int]]:
+        """Test the transitions of the active steps and clear the clearable ones; return the
+        steps activated (re-entry included) and the steps deactivated in this scan."""
         active = self.active
+        on = self._on_steps
+        out = self._out
+        if len(on) == 1:
+            for s in on:
+                candidates: Iterable[int] = out[s]
+        else:
+            merged: set[int] = set()
+            for s in on:
+                merged.update(out[s])
+            candidates = sorted(merged)
+        order = self._order
         claimed: set[int] = set()
-        firing = []
-        for tr in self.chart.order:
-            if not all(active[s] for s in tr.sources):
-                continue
-            if claimed.intersection(tr.sources):
-                continue  # a higher-priority sibling already clears this step
+        firing: list[ResolvedTransition] = []
+        for pos in candidates:
+            tr = order[pos]
+            sources = tr.sources
+            if len(sources) == 1:
+                if sources[0] in claimed:
+                    continue  # a higher-priority sibling already clears this step
+            else:
+                if not all(active[s] for s in sources):
+                    continue
+                if claimed.intersection(sources):
+                    continue
             if tr.condition():
-                claimed.update(tr.sources)
+                claimed.update(sources)
                 firing.append(tr)
         if not firing:
-            return ()
+            self.fired = ()
+            return (), ()
+        since, frozen = self._since, self._frozen
+        for s in claimed:
+            active[s] = False
+            frozen[s] = now - since[s]
+        on.difference_update(claimed)
+        targets: set[int] = set()
         for tr in firing:
-            for s in tr.sources:
-                active[s] = False
-                self._frozen[s] = now - self._since[s]
-        for tr in firing:
-            for s in tr.targets:
-                if s in claimed or active[s]:
-                    reentered.add(s)
-                active[s] = True
-                self._since[s] = now
-        return tuple(sorted(tr.index for tr in firing))
+            targets.update(tr.targets)
+        for s in targets:
+            active[s] = True
+            since[s] = now
+        on.update(targets)
+        self.fired = tuple(sorted(tr.index for tr in firing))
+        return targets, claimed - targets
 
-    def _control(self, before: list[bool], reentered: set[int], now: int) -> None:
-        views = [StepView(on, on and (not was or i in reentered), was and not on, self.t(i))
-                 for i, (on, was) in enumerate(zip(self.active, before, strict=True))]
-        for state, action, assocs in zip(self._actions, self.definition.actions, self._by_action,
-                                         strict=True):
-            inputs = ActionInputs()
-            for step, qualifier, duration in assocs:
-                inputs.add(qualifier, duration, views[step])  # type: ignore[arg-type]
-            q = update(state, inputs, now)
-            if action.body is not None and q:
-                action.body()
-            if action.setter is not None:
-                action.setter(q)
+    def _control(self, activated: Iterable[int], deactivated: Iterable[int], now: int) -> None:
+        """Action control with the new step states; each action's body runs (while Q) and its
+        BOOL variable is written (every scan), in the actions' declaration order. Only the
+        actions that can be active are evaluated: those of the active steps, the P0 actions of
+        the steps just deactivated, the stored ones and those whose Q or A was TRUE; any other
+        action's Q is FALSE without evaluation (see :mod:`.control`)."""
+        of_step = self._of_step
+        live = set(self._stored)
+        live |= self._lit
+        for s in self._on_steps:
+            live |= of_step[s]
+        p0 = self._p0_of_step
+        for s in deactivated:
+            live |= p0[s]
+        stored, lit = self._stored, self._lit
+        active, t = self.active, self.t
+        if not isinstance(activated, (set, frozenset)):
+            activated = frozenset(activated)
+        if not isinstance(deactivated, (set, frozenset)):
+            deactivated = frozenset(deactivated)
+        for i, assocs, state, body, setter in self._rows:
+            if i in live:
+                q = evaluate(state, assocs, active, activated, deactivated, t, now)
+                self._track(i, state, stored, lit)
+                if body is not None and q:
+                    body()
+            else:
+                q = False
+            if setter is not None:
+                setter(q)
+
+    @staticmethod
+    def _track(i: int, state: ActionState, stored: set[int], lit: set[int]) -> None:
+        if state.s_ff or state.sd_ff or state.ds_ff or state.sl_ff:
+            stored.add(i)
+        else:
+            stored.discard(i)
+        if state.q or state.a:
+            lit.add(i)
+        else:
+            lit.discard(i)
 
 
 def run_table(chart: ChartRuntime, times: Iterable[int]) -> list[tuple[str, ...]]:
