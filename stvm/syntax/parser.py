@@ -31,6 +31,7 @@ from stvm.diagnostics.codes import (
     INTERNAL_ERROR,
     SYNTAX_EMPTY_FILE,
     SYNTAX_ENCODING,
+    SYNTAX_TOO_MANY_ERRORS,
     SYNTAX_UNTERMINATED_COMMENT,
     SYNTAX_UNTERMINATED_STRING,
 )
@@ -38,7 +39,7 @@ from stvm.source import Span, decode_source
 from stvm.syntax import nodes
 from stvm.syntax.build import Builder
 from stvm.syntax.comments import Comment, strip_comments
-from stvm.syntax.recovery import Recovery
+from stvm.syntax.recovery import MAX_REPORTED, Recovery
 
 GRAMMAR_PATH = Path(__file__).with_name("st.lark")
 
@@ -161,7 +162,13 @@ def parse(text: str, path: str = "<string>") -> ParseResult:
     if unit is not None and not unit.elements and not any(d.is_error for d in diagnostics):
         diagnostics.append(Diagnostic(SYNTAX_EMPTY_FILE, Span(path, 1, 1, 1, 1),
                                       "the file holds no declarations"))
-    return ParseResult(unit, _unique_sorted(diagnostics), stripped.comments, text)
+    diagnostics = _unique_sorted(diagnostics)
+    if len(diagnostics) > MAX_REPORTED:
+        last = diagnostics[MAX_REPORTED - 1].span
+        diagnostics = [d for d in diagnostics[:MAX_REPORTED] if d.code is not SYNTAX_TOO_MANY_ERRORS]
+        diagnostics.append(Diagnostic(SYNTAX_TOO_MANY_ERRORS, last,
+                                      "too many syntax errors; stopped checking this file"))
+    return ParseResult(unit, diagnostics, stripped.comments, text)
 
 
 def _unique_sorted(diagnostics: list[Diagnostic]) -> list[Diagnostic]:

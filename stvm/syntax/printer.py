@@ -1,5 +1,8 @@
 """AST -> canonical ST: upper-case keywords, 4-space indents, one statement per line.
 
+Layout: a POU's VAR blocks start in column 1 (as CODESYS and Beremiz export them), with their
+declarations and the body's statements one indent in; blocks nest by one indent each.
+
 The law (tested with hypothesis): ``parse(print_unit(unit)).unit == unit`` for every tree the
 parser produces. Expressions get the fewest parentheses that keep their shape, from the IEC
 precedence in :data:`nodes.BINARY_PRECEDENCE`.
@@ -267,7 +270,7 @@ class Printer:
     def pou(self, e: n.Node, header: str, footer: str) -> None:
         self.emit(0, header, e, children=(*e.var_blocks, *e.body))  # type: ignore[attr-defined]
         for block in e.var_blocks:  # type: ignore[attr-defined]
-            self.var_block(1, block)
+            self.var_block(0, block)  # at the POU's own indent, as PLC editors export them
         self.stmts(1, e.body)  # type: ignore[attr-defined]
         sfc = getattr(e, "sfc", None)
         if sfc is not None:

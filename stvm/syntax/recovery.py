@@ -239,7 +239,12 @@ class Recovery:
                 hint = "to compare, write '='; ':=' assigns"
             elif tok.type in self.keywords.values() and "IDENT" in accepted:
                 hint = f"{tok.type} is a reserved word and cannot be used as a name"
-            self.report(SYNTAX_UNEXPECTED_TOKEN, self._span(start, tok.end_pos),
+            where = self._span(start, tok.end_pos)
+            if prev is not None and self._line_col(prev[1])[0] < tok.line:
+                # the token that does not fit starts a new line: what is missing belongs at
+                # the end of the previous one (a THEN, a DO, a name...)
+                where = self._span(prev[1], prev[1] + 1)
+            self.report(SYNTAX_UNEXPECTED_TOKEN, where,
                         f"expected {self.join(self.expected_words(accepted, after_statements))}"
                         f"{after}, found {self._found(tok)}", hint)
             for missing in _INSERTABLE:

@@ -81,7 +81,7 @@ def test_format_source_when_comments_then_every_comment_is_kept_in_order():
 def test_format_source_when_trailing_line_comment_then_stays_on_its_statement():
     text = "PROGRAM P\nVAR x : INT; // counter\nEND_VAR\nx := x + 1; // step\nEND_PROGRAM\n"
     formatted, _ = format_source(text)
-    assert "        x : INT; // counter\n" in formatted
+    assert "\n    x : INT; // counter\n" in formatted
     assert "    x := x + 1; // step\n" in formatted
 
 
