@@ -399,16 +399,15 @@ class CallMixin:
                 ret = t.StringT(std.returns == "WSTRING")
             else:
                 ret = t.elementary(std.returns) or t.ERROR
-        if std.conversion and len(bound) == 1:
-            (arg,) = bound.values()
-            v = self.prog.constant.get(id(arg), c.NOT_CONSTANT)
-            if v is not c.NOT_CONSTANT and ret is not None:
-                folded = c.convert(v, concrete.get("IN", t.ERROR), ret)
-                if folded is not c.NOT_CONSTANT:
-                    self.prog.constant[id(node)] = folded
+        ordered = {nm: bound[nm] for nm in sorted(bound, key=lambda k: _order(std, k))}
+        if std.kind == "FUNCTION" and ret is not None and not outs:
+            folded = c.fold_call(std.name, [concrete[nm] for nm in ordered],
+                                 [self.prog.constant.get(id(a), c.NOT_CONSTANT)
+                                  for a in ordered.values()])
+            if folded is not c.NOT_CONSTANT:
+                self.prog.constant[id(node)] = folded
         # the concrete signature in declaration order (codegen passes the arguments in it)
         sig = Signature(tuple(sorted(concrete.items(), key=lambda kv: _order(std, kv[0]))), ret)
-        ordered = {nm: bound[nm] for nm in sorted(bound, key=lambda k: _order(std, k))}
         self.prog.call[id(node)] = CallInfo(std, ordered, outs, sig, instance, negated)
         return ret if ret is not None else t.ERROR
 

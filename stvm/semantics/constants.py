@@ -1,7 +1,9 @@
 """Constant folding: the value of an operator applied to constants, with IEC semantics.
 
 The resolver calls :func:`fold_binary` / :func:`fold_unary` when every operand of an
-expression is constant, and :func:`fit` when a constant takes its final type. Folding follows
+expression is constant, :func:`fit` when a constant takes its final type, and
+:func:`fold_call` for a standard function call (which evaluates the library's own
+implementation instead of a copy of it). Folding follows
 the run time exactly (integers wrap to their width, integer division truncates toward zero,
 MOD takes the sign of the dividend, REAL is rounded to float32), so a folded constant and the
 value computed on the PLC never differ. A fold that would fault at run time (division by zero)
@@ -119,16 +121,35 @@ def fold_unary(op: str, a: Any, result: t.Type) -> Any:
     return fit(v, result)
 
 
-def convert(value: Any, src: t.Type, dst: t.Type) -> Any:
-    """Fold a standard conversion ``SRC_TO_DST(value)``; reals to integers round half to even,
-    as IEC 61131-3 specifies for *_TO_* (TRUNC truncates instead)."""
-    dst = t.base_of(dst)
-    if not isinstance(dst, t.Elementary):
+def _lib_type(typ: t.Type) -> str | None:
+    """The library's name for a concrete argument type (None: not foldable)."""
+    typ = t.base_of(typ)
+    if isinstance(typ, t.Elementary):
+        return typ.name
+    if isinstance(typ, t.StringT):
+        return "WSTRING" if typ.wide else "STRING"
+    return None
+
+
+def fold_call(name: str, arg_types: list[t.Type], args: list[Any]) -> Any:
+    """Fold the standard function ``name`` over constant ``args`` of the concrete (widened)
+    ``arg_types``, with the library's own implementation (``stvm.stdlib.fold``), so that the
+    folded value is the one the run time computes (``TIME_TO_DINT(T#1.5s)`` is 1500).
+    NOT_CONSTANT when an argument is not constant, a type has no library name, there is no
+    implementation, or the call would fault at run time."""
+    if not args or any(a is NOT_CONSTANT for a in args):
         return NOT_CONSTANT
-    if isinstance(value, float) and (dst.is_integer or dst.is_bitstring):
-        if math.isnan(value) or math.isinf(value):
+    names: list[str] = []
+    for typ in arg_types:
+        tn = _lib_type(typ)
+        if tn is None:
             return NOT_CONSTANT
-        value = round(value)
-    if dst.is_bool:
-        return bool(value)
-    return fit(value, dst)
+        names.append(tn)
+    values = [fit(a, typ) for a, typ in zip(args, arg_types, strict=True)]
+    from stvm import stdlib
+
+    try:
+        ok, value = stdlib.fold(name, names, values)
+    except Exception:  # noqa: BLE001 - a library bug must not stop the checker
+        return NOT_CONSTANT
+    return value if ok else NOT_CONSTANT
