@@ -40,6 +40,18 @@ class Project:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     profile: str = "twido"
     sources: dict[str, str] = field(default_factory=dict)
+    _guarded: Any = None  # the program generated with loop watchdog checks, made on demand
+
+    def generated_for(self, *, watchdog: bool) -> Any:
+        """The compiled program a PLC runs: with a watchdog, the variant whose loops check
+        the scan's deadline (generated once, on first use); without, the plain one."""
+        if not watchdog:
+            return self.generated
+        if self._guarded is None:
+            from stvm.codegen import generate
+
+            self._guarded = generate(self.program, loop_guard=True)
+        return self._guarded
 
     def start(self, *, cycle: str | int | None = None, watchdog: str | int | None = None,
               constants: dict[str, int | float] | None = None,

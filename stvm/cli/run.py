@@ -30,7 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--csv", metavar="FILE", help="also write the watched values as CSV")
     p.add_argument("--profile", choices=("twido", "iec"), default="twido")
     p.add_argument("--cycle", metavar="TIME", help="default task period (default T#10ms)")
-    p.add_argument("--watchdog", metavar="TIME", help="fault when a scan runs longer")
+    p.add_argument("--watchdog", metavar="TIME", help="fault when a scan runs longer (stops endless loops too)")
     p.add_argument("--emit-python", "--dump-py", action="store_true", dest="emit_python",
                    help="print the generated Python source and exit")
     p.set_defaults(func=run)

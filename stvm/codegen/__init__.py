@@ -41,6 +41,7 @@ class GeneratedProgram:
     units: list[GeneratedUnit] = field(default_factory=list)
     bindings: dict[str, Any] = field(default_factory=dict)
     program: m.CheckedProgram | None = None
+    loop_guard: bool = False  # generated with watchdog checks in loops
 
     def source(self) -> str:
         """All generated Python, unit by unit (``stvm run --emit-python``)."""
@@ -168,12 +169,15 @@ def _located_cacheable(prog: m.CheckedProgram, pou: m.PouInfo,
     return ok
 
 
-def generate(prog: m.CheckedProgram) -> GeneratedProgram:
+def generate(prog: m.CheckedProgram, *, loop_guard: bool = False) -> GeneratedProgram:
     """Generate and compile the whole program. Raises :class:`CodegenError` for a construct
-    the engine does not support (never for a program semantics accepted, ideally)."""
+    the engine does not support (never for a program semantics accepted, ideally).
+
+    ``loop_guard``: give every loop that may run long a watchdog check (``stvm.codegen.stmt``);
+    the generated code then needs ``_wd_loop`` in its namespace (the Plc binds it)."""
     from stvm.codegen import pou as pg
 
-    out = GeneratedProgram(program=prog)
+    out = GeneratedProgram(program=prog, loop_guard=loop_guard)
     out.bindings.update(static_bindings())
 
     em = Emitter("<stvm:types>", "<types>")
@@ -201,6 +205,7 @@ def generate(prog: m.CheckedProgram) -> GeneratedProgram:
         em = Emitter(f"<stvm:{pou.name}>", pou.name)
         ctx = Ctx(prog, pou, em, out.bindings, _referenced(prog, pou))
         ctx.located_ok = _located_cacheable(prog, pou, addresses)
+        ctx.loop_guard = loop_guard
         if pou.kind == "FUNCTION":
             pg.emit_function(ctx, pou)
         else:

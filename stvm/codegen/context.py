@@ -48,6 +48,8 @@ class Block:
     #: FOR control variables (cached local names) whose value is known to stay in lo..hi
     #: while the loop body runs: their index checks are provably redundant
     known_ranges: dict[str, tuple[int, int]] = field(default_factory=dict)
+    #: a loop of this block got a watchdog check (the block then sets up its counter)
+    guarded: bool = False
 
 
 class Ctx:
@@ -65,6 +67,8 @@ class Ctx:
         #: own located variables that no other address of the program overlaps: a block with
         #: no user-POU call may keep them in a local and store them back at its end
         self.located_ok: set[str] = set()
+        #: generate watchdog checks on loop back-edges (only for PLCs started with a watchdog)
+        self.loop_guard = False
 
     # --- side tables --------------------------------------------------------------------------
     def type_of(self, node: object) -> t.Type:

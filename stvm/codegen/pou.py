@@ -220,6 +220,8 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
         ctx.block.cached = set()
         tail()
     prologue: list[tuple[int, str, object]] = []
+    if ctx.block.guarded:
+        prologue.append((em.indent, f"_wdn = {stmt.GUARD_EVERY}", None))
     for u in used:
         if u.key in edge_keys:
             cond = "_r and not" if (u.edge or "").upper() == "R_EDGE" else "not _r and"
@@ -300,6 +302,9 @@ def emit_function(ctx: Ctx, pou: m.PouInfo) -> None:
     for p in user_params(pou):
         if p.section == "VAR_INPUT" and isinstance(p.type, t.StringT):
             em.line(f"{p.key} = {p.key}[:{p.type.length}]")
+    body_at = len(em._lines)
     stmt.emit_body(ctx, pou.node.body)
+    if ctx.block.guarded:
+        em._lines.insert(body_at, (em.indent, f"_wdn = {stmt.GUARD_EVERY}", None))
     em.line(function_return(ctx, pou))
     em.indent -= 1

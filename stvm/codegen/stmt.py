@@ -6,6 +6,13 @@ the control variable is <= end (step > 0) or >= end (step < 0); after a loop tha
 end the control variable holds the first value past the end (wrapped to its type); after EXIT
 it keeps the value it had. A BY value of zero faults (F1006) instead of looping forever.
 REPEAT tests its condition after the body, also when the body ends with CONTINUE.
+
+Watchdog (only when generating with ``loop_guard``, i.e. for a PLC started with a watchdog):
+every loop that may run long (WHILE, REPEAT, and FOR unless its bounds and step are constants)
+decrements the block's counter ``_wdn`` at the top of each iteration, and every
+:data:`GUARD_EVERY` iterations calls ``_wd_loop()``, which compares the wall clock with the
+scan's deadline and raises fault F1008 at the loop's line and column once it has passed. Without
+a watchdog the generated loops carry no check at all.
 """
 
 from __future__ import annotations
@@ -16,6 +23,17 @@ from stvm.codegen.context import CodegenError, Ctx
 from stvm.semantics import model as m
 from stvm.semantics import types as t
 from stvm.syntax import nodes as n
+
+GUARD_EVERY = 1024  # loop iterations between two wall-clock checks
+
+
+def _guard(ctx: Ctx, s: n.Stmt) -> None:
+    """The watchdog check at the top of a loop body (see the module docstring)."""
+    if not ctx.loop_guard:
+        return
+    ctx.block.guarded = True
+    ctx.em.line("_wdn -= 1")
+    ctx.em.line(f"if not _wdn: _wdn = {ctx.em.mark('_wd_loop()', s.span)}", s.span)
 
 
 def emit_body(ctx: Ctx, body: tuple[n.Stmt, ...] | list[n.Stmt]) -> None:
@@ -150,14 +168,17 @@ def _for(ctx: Ctx, s: n.For) -> None:
                     s.span)
     ctx.em.line(f"for {loopvar} in {rng}:", s.span)
     ctx.em.indent += 1
+    c_start = ctx.prog.constant.get(id(s.start))
+    c_end = ctx.prog.constant.get(id(s.end))
+    if not (isinstance(c_start, int) and isinstance(c_end, int)
+            and isinstance(const_step, int) and const_step):
+        _guard(ctx, s)
     if direct:
         if sym.key in ctx.block.cached:
             ctx.block.assigned.add(sym.key)
     else:
         _lines(ctx, ctx.write_var(sym, loopvar), s.span)
     ctx.block.loop_depth += 1
-    c_start = ctx.prog.constant.get(id(s.start))
-    c_end = ctx.prog.constant.get(id(s.end))
     known = None
     if direct and isinstance(c_start, int) and isinstance(c_end, int) and isinstance(
             const_step, int) and const_step:
@@ -178,7 +199,10 @@ def _for(ctx: Ctx, s: n.For) -> None:
 def _while(ctx: Ctx, s: n.While) -> None:
     ctx.em.line(f"while {ex.value(ctx, s.condition)}:", s.condition.span)
     ctx.block.loop_depth += 1
-    _block(ctx, s.body)
+    ctx.em.indent += 1
+    _guard(ctx, s)
+    emit_body(ctx, s.body)
+    ctx.em.indent -= 1
     ctx.block.loop_depth -= 1
 
 
@@ -189,12 +213,14 @@ def _repeat(ctx: Ctx, s: n.Repeat) -> None:
         ctx.em.line(f"{first} = True", s.span)
         ctx.em.line(f"while {first} or not {ex.value(ctx, s.until)}:", s.until.span)
         ctx.em.indent += 1
+        _guard(ctx, s)
         ctx.em.line(f"{first} = False")
         emit_body(ctx, s.body)
         ctx.em.indent -= 1
     else:
         ctx.em.line("while True:", s.span)
         ctx.em.indent += 1
+        _guard(ctx, s)
         emit_body(ctx, s.body)
         ctx.em.line(f"if {ex.value(ctx, s.until)}: break", s.until.span)
         ctx.em.indent -= 1

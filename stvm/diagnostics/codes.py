@@ -216,5 +216,8 @@ FAULT_FOR_STEP: Final = _code(
     "F1006", "for-step-zero", "A FOR loop's BY value is zero, so the loop would never end")
 FAULT_WATCHDOG: Final = _code(
     "F1007", "watchdog", "A scan took longer than the watchdog time")
+FAULT_WATCHDOG_LOOP: Final = _code(
+    "F1008", "watchdog-in-loop",
+    "A loop was still running when its scan reached the watchdog time")
 FAULT_INTERNAL: Final = _code(
     "F1099", "internal-runtime-error", "Generated code failed in a way stvm did not foresee")

@@ -71,12 +71,13 @@ class Plc:
                  watchdog: str | int | None = None,
                  constants: dict[str, int | float] | None = None) -> None:
         self.project = project
-        self.generated = project.generated
+        self.cycle_ns = parse_duration(cycle) if cycle is not None else DEFAULT_CYCLE_NS
+        self.watchdog_ns = parse_duration(watchdog) if watchdog is not None else None
+        self.generated = project.generated_for(watchdog=self.watchdog_ns is not None)
         self.memory = MemoryImage(project.profile)
         if constants:
             self.memory.load_constants(constants)
-        self.cycle_ns = parse_duration(cycle) if cycle is not None else DEFAULT_CYCLE_NS
-        self.watchdog_ns = parse_duration(watchdog) if watchdog is not None else None
+        self._deadline = 0  # wall clock (perf_counter_ns) at which the running scan trips
         self.stats = ScanStats()
         self.state = STOP
         self.fault: Fault | None = None
@@ -100,6 +101,7 @@ class Plc:
                       "iwords", "qwords"):
             ns[f"_{store}"] = getattr(self.memory, store)
         ns["_now"] = self.now_ns
+        ns["_wd_loop"] = self._wd_loop
         for unit in self.generated.units:
             exec(unit.code, ns)  # noqa: S102 - our own generated code
         self.ns = ns
@@ -275,6 +277,8 @@ class Plc:
             sbits[1] = 1 if (self._first_scan and self._warm) else 0
             sbits[13] = 1 if self._first_scan else 0
         started = time.perf_counter_ns()
+        if self.watchdog_ns is not None:
+            self._deadline = started + self.watchdog_ns
         if self.state == RUN:
             try:
                 for task in self._order:
@@ -317,6 +321,23 @@ class Plc:
             assert self.fault is not None
             raise PlcFault(self.fault)
 
+    def _wd_loop(self) -> int:
+        """Called by guarded loops every ``GUARD_EVERY`` iterations (only with a watchdog):
+        raise F1008 once the scan has run past its watchdog time, else re-arm the counter."""
+        now = time.perf_counter_ns()
+        if now > self._deadline:
+            from stvm.diagnostics import codes
+            from stvm.runtime.faults import RuntimeTrap
+
+            assert self.watchdog_ns is not None
+            took = (now - self._deadline + self.watchdog_ns) / 1e6
+            raise RuntimeTrap(codes.FAULT_WATCHDOG_LOOP,
+                              f"loop still running {took:.3f} ms into the scan, watchdog is "
+                              f"{self.watchdog_ns / 1e6:.3f} ms")
+        from stvm.codegen.stmt import GUARD_EVERY
+
+        return GUARD_EVERY
+
     def _enter_fault(self, exc: BaseException) -> None:
         code, message = classify(exc)
         pou, file, line, col = self._locate(exc)
@@ -329,6 +350,8 @@ class Plc:
         self.memory.clear_outputs()
         if len(self.memory.sbits) > 18 and fault.code == "F1001":
             self.memory.sbits[18] = 1
+        if len(self.memory.sbits) > 11 and fault.code in ("F1007", "F1008"):
+            self.memory.sbits[11] = 1  # Twido: watchdog overflow
 
     def _locate(self, exc: BaseException) -> tuple[str, str, int, int]:
         """POU, ST file, line and column of the innermost generated frame of ``exc``."""
