@@ -18,13 +18,19 @@ from stvm.diagnostics.diagnostic import Diagnostic
 LineSource = Callable[[str, int], str]
 
 
+def _printable(text: str) -> str:
+    """Replace control characters one for one, so a garbage line cannot drive the terminal and
+    the caret stays under its column."""
+    return "".join(ch if ch.isprintable() else "\ufffd" for ch in text)
+
+
 def render_text(diag: Diagnostic, line_of: LineSource | None = None) -> str:
     span = diag.span
     head = f"{span.file}:{span.line}:{span.col}: {diag.severity.value}[{diag.code.code}]: {diag.message}"
     out = [head]
     text = line_of(span.file, span.line) if line_of and span.line > 0 else ""
     if text:
-        text = text.expandtabs(1).rstrip("\r\n")
+        text = _printable(text.expandtabs(1).rstrip("\r\n"))
         gutter = str(span.line)
         pad = " " * len(gutter)
         width = 1

@@ -22,3 +22,16 @@ def test_docs_when_reading_a_page_then_it_opens_with_its_code_and_name() -> None
             continue
         first = page.read_text(encoding="utf-8").splitlines()[0]
         assert first == f"# {code} {entry.name}", f"{page.name}: first line {first!r}"
+
+
+def test_render_when_source_line_has_control_characters_then_they_are_replaced() -> None:
+    from stvm.diagnostics.codes import SYNTAX_UNEXPECTED_CHARACTER
+    from stvm.diagnostics.diagnostic import Diagnostic
+    from stvm.diagnostics.render import render_text
+    from stvm.source import Span
+
+    diag = Diagnostic(SYNTAX_UNEXPECTED_CHARACTER, Span("f.st", 1, 3, 1, 4), "bad character")
+    text = render_text(diag, lambda _file, _line: "a\x1b[2Jb\x07c")
+    assert "\x1b" not in text and "\x07" not in text
+    source, caret = text.splitlines()[1:3]
+    assert source.index("[") == caret.index("^")  # the caret still sits under column 3
