@@ -247,3 +247,26 @@ def test_flow_when_scan_split_at_valve_switch_then_same_motion_as_one_step():
     assert np.allclose(whole.q, split.q, rtol=0.0, atol=math.radians(5e-4))
     assert whole.volumes["actuators"] == pytest.approx(split.volumes["actuators"], rel=1e-9)
     assert whole.fcv_opening == pytest.approx(split.fcv_opening, rel=1e-12)
+
+
+@pytest.mark.parametrize("first,second,joint", [(J2_UP, J2_DOWN, 1), (J3_INC, J3_DEC, 2)])
+def test_levels_when_move_starts_pressurised_then_agree_within_a_degree_unlike_from_unloaded(
+        first, second, joint):
+    # The levels differ by the hydraulic level's pressurisation sweep (docs/plant.md, "Agreement
+    # of the levels"): large for a move out of the unloaded state, small for the reversal that
+    # follows with the supply on (its outlet chamber was the pressurised inlet).
+    moved = {}
+    for level in LEVELS:
+        p = make(level, q0=np.radians([20.0, 0.0, -100.0]))
+        run(p, [], 0.0, 0.6, main=False)
+        out = []
+        for coil, volts in ((first, 3.5), (second, 3.5)):
+            q0 = p.q[joint]
+            run(p, [coil], volts, 1.2)
+            out.append(math.degrees(p.q[joint] - q0))
+        moved[level] = out
+    from_unloaded = abs(moved["hydraulic"][0] - moved["flow"][0])
+    pressurised = abs(moved["hydraulic"][1] - moved["flow"][1])
+    assert abs(moved["flow"][0]) > 10.0 and abs(moved["flow"][1]) > 10.0
+    assert from_unloaded > 1.5
+    assert pressurised < 1.0
