@@ -1,9 +1,14 @@
 """``stvm hmi``: the Magelis HMI's functions from the terminal, over the Twido Modbus map.
 
-    stvm hmi [--host H --port P] status | goto X Y Z | pick X Y Z place X Y Z [rest X Y Z] | start | stop | watch
+    stvm hmi [--host H --port P] status | goto X Y Z | pick X Y Z place X Y Z [rest X Y Z]
+                                 | start | stop | watch
+                                 | plc-run | plc-stop | plc-restart [--cold] | plc-status
 
 Coordinates are centimetres in the HMI frame (st_src/config.st). ``watch`` refreshes the status
-in place until Ctrl-C (or ``--count`` refreshes).
+in place until Ctrl-C (or ``--count`` refreshes). ``start``/``stop`` are the controller's
+cycle requests (%M57/%M59); ``plc-run``/``plc-stop``/``plc-restart`` drive the soft PLC itself
+through stvm's control word (%MW2972): STOP holds every output off while the plant keeps
+moving, a restart (warm keeps %M/%MW and RETAIN, ``--cold`` clears everything) clears a fault.
 """
 
 from __future__ import annotations
@@ -23,8 +28,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--timeout", type=float, default=2.0)
     p.add_argument("--interval", type=float, default=0.5, help="watch refresh period (s)")
     p.add_argument("--count", type=int, default=None, help="watch: stop after N refreshes")
+    p.add_argument("--cold", action="store_true", help="plc-restart: cold instead of warm")
     p.add_argument("command", nargs="+", metavar="COMMAND",
-                   help="status | goto X Y Z | pick X Y Z place X Y Z | start | stop | watch")
+                   help="status | goto X Y Z | pick X Y Z place X Y Z | start | stop | watch | "
+                        "plc-run | plc-stop | plc-restart [--cold] | plc-status")
     p.set_defaults(func=run)
 
 
@@ -51,11 +58,14 @@ def run(args: argparse.Namespace) -> int:
                 raise ValueError("usage: pick X Y Z place X Y Z [rest X Y Z]")
             pick, place = _numbers(rest[:3], 3, "pick"), _numbers(rest[4:7], 3, "place")
             home = _numbers(rest[8:], 3, "rest") if len(rest) == 11 else None
-        elif cmd in ("status", "start", "stop", "watch"):
+        elif cmd in ("status", "start", "stop", "watch") + PLC_COMMANDS:
             if rest:
                 raise ValueError(f"{cmd} takes no arguments")
         else:
-            raise ValueError(f"unknown command '{cmd}' (status, goto, pick, start, stop, watch)")
+            raise ValueError(f"unknown command '{cmd}' (status, goto, pick, start, stop, watch, "
+                             "plc-run, plc-stop, plc-restart, plc-status)")
+        if args.cold and cmd != "plc-restart":
+            raise ValueError("--cold goes with plc-restart")
     except ValueError as exc:
         print(f"stvm hmi: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -75,6 +85,8 @@ def run(args: argparse.Namespace) -> int:
             elif cmd == "stop":
                 hmi.stop()
                 print("stop requested")
+            elif cmd in PLC_COMMANDS:
+                return _plc(hmi, cmd, args.cold)
             else:
                 _watch(hmi, args.interval, args.count)
     except HmiError as exc:
@@ -83,6 +95,39 @@ def run(args: argparse.Namespace) -> int:
     except (ConnectionError, OSError) as exc:
         print(f"stvm hmi: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    return EXIT_OK
+
+
+PLC_COMMANDS = ("plc-run", "plc-stop", "plc-restart", "plc-status")
+
+
+def _plc(hmi: object, cmd: str, cold: bool) -> int:
+    from stvm.cli import EXIT_OK, EXIT_USER_ERROR
+
+    if cmd == "plc-status":
+        st = hmi.plc_status()  # type: ignore[attr-defined]
+        result = "done"
+    elif cmd == "plc-run":
+        result, st = hmi.plc_run()  # type: ignore[attr-defined]
+    elif cmd == "plc-stop":
+        result, st = hmi.plc_stop()  # type: ignore[attr-defined]
+    else:
+        result, st = hmi.plc_restart(cold)  # type: ignore[attr-defined]
+    line = f"PLC {st['state']}"
+    if st["state"] == "FAULT":
+        line += (f"  fault F{st['fault_code']} in {st['fault_pou']} line {st['fault_line']} "
+                 f"col {st['fault_column']}")
+    if cmd == "plc-status":
+        print(f"{line}  scans {st['scan_count']}  idle ticks {st['idle_ticks']}  overruns "
+              f"{st['overruns']}  skipped {st['skipped']}")
+        return EXIT_OK
+    what = {"plc-run": "run", "plc-stop": "stop"}.get(cmd, "cold restart" if cold else
+                                                       "warm restart")
+    if result != "done":
+        hint = "; a fault is cleared by plc-restart [--cold]" if st["state"] == "FAULT" else ""
+        print(f"stvm hmi: PLC {what} {result}: {line}{hint}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    print(f"PLC {what}: {line}")
     return EXIT_OK
 
 

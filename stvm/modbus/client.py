@@ -11,6 +11,7 @@ Valve outputs are %Q points, which the Twido map cannot read; :meth:`HmiClient.s
 them from the active step (each move step drives the main valve and one direction coil, as the
 state graph says), and labels them so. The scan host's status block (PLC state, scan times,
 fault record) is read when the slave is stvm; on a real Twido those registers are plain %MW.
+``plc_run``/``plc_stop``/``plc_restart`` write its control word (stvm only).
 """
 
 from __future__ import annotations
@@ -20,7 +21,16 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from stvm.modbus.register_map import StatusBlock, status_registers_for
+from stvm.modbus.register_map import (
+    CMD_COLD_RESTART,
+    CMD_RUN,
+    CMD_STOP,
+    CMD_WARM_RESTART,
+    COMMANDS,
+    RESULT_NAMES,
+    StatusBlock,
+    status_registers_for,
+)
 from stvm.runtime.memory import real_to_words, words_to_real
 
 
@@ -75,7 +85,8 @@ class HmiStatus:
         lines = [
             f"PLC {plc.get('state', '?')}  scans {plc.get('scan_count', 0)}  last "
             f"{plc.get('last_scan_us', 0)} us  max {plc.get('max_scan_us', 0)} us  "
-            f"overruns {plc.get('overruns', 0)}",
+            f"overruns {plc.get('overruns', 0)}  skipped {plc.get('skipped', 0)}  idle ticks "
+            f"{plc.get('idle_ticks', 0)}",
             f"step {','.join(f'STATE{s}' for s in self.steps) or '-'}  phase {self.phase_name}"
             f"  status {self.status}  fault {self.fault_code}  cycles {self.cycles}",
             "joint      actual   desired  PID out",
@@ -188,13 +199,41 @@ class HmiClient:
     def stop(self) -> None:
         self.write_bit(self.map.stop, True)
 
+    # --- the soft PLC itself (stvm's status block; on a real Twido these are plain %MW) ------
+    def plc_status(self) -> dict[str, Any]:
+        sb = self.status_block
+        return status_registers_for([0] * sb.base + self.read_words(sb.base, sb.SIZE), sb)
+
+    def plc_command(self, code: int) -> tuple[str, dict[str, Any]]:
+        """Write a PLC command to the control word; the slave executes it before it replies.
+        Returns the result ("done", "refused", "failed") and the status block after it."""
+        if code not in COMMANDS:
+            raise ValueError(f"unknown PLC command {code}")
+        before = self.plc_status()["command_count"]
+        self._check(self._client.write_register(self.status_block.command_register, code,
+                                                device_id=self.unit),
+                    f"PLC {COMMANDS[code]} (%MW{self.status_block.command_register})")
+        after = self.plc_status()
+        if after["command_count"] == before or after["command_last"] != code:
+            raise HmiError(f"PLC {COMMANDS[code]}: the slave did not execute it "
+                           "(not an stvm PLC, or another master sent a command too)")
+        return RESULT_NAMES.get(after["command_result"], "?"), after
+
+    def plc_run(self) -> tuple[str, dict[str, Any]]:
+        return self.plc_command(CMD_RUN)
+
+    def plc_stop(self) -> tuple[str, dict[str, Any]]:
+        return self.plc_command(CMD_STOP)
+
+    def plc_restart(self, cold: bool = False) -> tuple[str, dict[str, Any]]:
+        return self.plc_command(CMD_COLD_RESTART if cold else CMD_WARM_RESTART)
+
     def status(self) -> HmiStatus:
         m = self.map
         low = self.read_words(0, max(m.status + 4, m.states + 2))
         bits = low[m.states] | (low[m.states + 1] << 16)
         steps = tuple(k for k in range(22) if bits >> k & 1)
-        sb = self.status_block
-        plc = status_registers_for([0] * sb.base + self.read_words(sb.base, sb.SIZE), sb)
+        plc = self.plc_status()
         valves: list[str] = []
         for s in steps:
             for v in m.step_valves.get(s, ()):

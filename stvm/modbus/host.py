@@ -8,7 +8,9 @@ be torn by a scan, and a read could mix two scans. So only the host thread touch
   ``apply_writes`` call, so every register of one request lands in the same scan;
 - after every scan (and after applying writes) the host publishes an immutable
   :class:`~stvm.runtime.memory.MemorySnapshot`; reads see one scan's image, never a mix;
-- the host also writes the status block (state, scan counter, scan times, overruns, fault).
+- the host also writes the status block (state, scan counter, scan times, overruns, fault);
+- a PLC command written to the status block's control word (RUN, STOP, warm or cold restart)
+  is executed between scans, right after the write that carried it, before its reply is sent.
 
 When the PLC is waiting for its next period (no scan holds the image lock), a write is applied
 at once on the caller's thread, so its reply does not wait a 150 ms period nor a thread switch;
@@ -33,7 +35,20 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import Future
 from typing import Any, Protocol
 
-from stvm.modbus.register_map import STATE_FAULT, STATE_RUN, STATE_STOP, StatusBlock
+from stvm.modbus.register_map import (
+    CMD_COLD_RESTART,
+    CMD_RUN,
+    CMD_STOP,
+    CMD_WARM_RESTART,
+    COMMANDS,
+    RESULT_DONE,
+    RESULT_FAILED,
+    RESULT_REFUSED,
+    STATE_FAULT,
+    STATE_RUN,
+    STATE_STOP,
+    StatusBlock,
+)
 from stvm.runtime.memory import MemoryImage, MemorySnapshot, StoreWrite
 
 
@@ -47,6 +62,8 @@ class ScanTarget(Protocol):
 
     # Optional: ``idle()`` -- one tick without the program (STOP, FAULT): outputs off, inputs
     # latched, the plant integrated. A target without it simply has nothing to move.
+    # ``stop()``/``run()`` -- told when the host switches; ``restart(cold: bool)`` -- a warm or
+    # cold restart that ends in RUN and clears a fault (default: ``memory.reset(cold)``).
 
 
 class FunctionTarget:
@@ -92,6 +109,9 @@ class ScanHost:
         self.state = STATE_RUN
         self.scan_count = 0
         self.idle_ticks = 0  # ticks without the program (STOP, FAULT)
+        self.command_count = 0  # PLC commands executed (control word or the methods below)
+        self.command_last = 0
+        self.command_result = RESULT_DONE
         self.last_scan_us = 0
         self.max_scan_us = 0
         self.overruns = 0
@@ -157,6 +177,54 @@ class ScanHost:
         keeps moving (idle ticks). In FAULT it stays FAULT."""
         with self._busy:
             self._stop_locked()
+
+    def restart_plc(self, cold: bool = False) -> bool:
+        """Warm (RETAIN and %M/%MW kept) or cold restart, clearing a fault, then RUN.
+        False when the restart itself failed (the host is then in FAULT with that error)."""
+        return self.command(CMD_COLD_RESTART if cold else CMD_WARM_RESTART) == RESULT_DONE
+
+    def command(self, code: int) -> int:
+        """Execute a control-word command (register_map.COMMANDS) as an HMI write would;
+        returns its result (RESULT_DONE, RESULT_REFUSED, RESULT_FAILED)."""
+        if code not in COMMANDS:
+            raise ValueError(f"unknown PLC command {code}")
+        with self._busy:
+            result = self._command_locked(code)
+            self._publish()
+        return result
+
+    def _command_locked(self, code: int) -> int:
+        if code == CMD_RUN:
+            result = RESULT_DONE if self._run_locked() else RESULT_REFUSED
+        elif code == CMD_STOP:
+            self._stop_locked()
+            result = RESULT_DONE
+        else:
+            result = self._restart_locked(code == CMD_COLD_RESTART)
+        self.command_count += 1
+        self.command_last = code
+        self.command_result = result
+        return result
+
+    def _restart_locked(self, cold: bool) -> int:
+        restart = getattr(self.target, "restart", None)
+        try:
+            if restart is not None:
+                restart(cold)
+            else:
+                self.memory.reset(cold)
+        except Exception as exc:  # noqa: BLE001 - reported in the status block
+            self.fault = getattr(exc, "fault", exc)
+            self.state = STATE_FAULT
+            self.memory.clear_outputs()
+            self._changed()
+            return RESULT_FAILED
+        self.fault = None
+        self.state = STATE_RUN
+        self.scan_count = self.idle_ticks = 0
+        self.last_scan_us = self.max_scan_us = self.overruns = 0
+        self._changed()
+        return RESULT_DONE
 
     def _run_locked(self) -> bool:
         if self.state == STATE_FAULT:
@@ -269,6 +337,13 @@ class ScanHost:
                 done.append((fut, None))
             except Exception as exc:  # noqa: BLE001 - reported to the requester
                 done.append((fut, exc))
+                continue
+            words, cmd = self.memory.words, self.status.command_register
+            code = words[cmd]
+            if code:
+                words[cmd] = 0
+                if code in COMMANDS:  # the PDU layer refuses other values; be safe anyway
+                    self._command_locked(code)
         if done:
             self._publish()
             for fut, exc in done:
@@ -289,6 +364,11 @@ class ScanHost:
             v &= 0xFFFFFFFF
             w[b + k], w[b + k + 1] = v & 0xFFFF, v >> 16
 
+        w[b + s.COMMAND] = 0
+        w[b + s.COMMAND_COUNT] = self.command_count & 0xFFFF
+        w[b + s.COMMAND_LAST] = self.command_last
+        w[b + s.COMMAND_RESULT] = self.command_result
+        u32(s.IDLE_TICKS, self.idle_ticks)
         w[b + s.STATE] = self.state
         u32(s.SCAN_COUNT, self.scan_count)
         u32(s.LAST_SCAN_US, self.last_scan_us)

@@ -4,7 +4,8 @@ A request decodes to one of three things: a reply that is ready now (reads, from
 exceptions; device identification), or a :class:`WriteRequest` whose store writes the scan host
 must apply before the echo is sent. The checks follow the Modbus Application Protocol v1.1b3
 §6 in its order: function supported (else 01), quantity and byte count (else 03), address range
-(else 02). Exception 04 is never used for a bad request.
+(else 02), value (else 03: a coil value, a PLC command). Exception 04 is never used for a
+bad request.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import struct
 from dataclasses import dataclass
 
 from stvm import __version__
-from stvm.modbus.register_map import COILS, HOLDING, RegisterMap
+from stvm.modbus.register_map import CMD_NONE, COILS, COMMANDS, HOLDING, RegisterMap
 from stvm.runtime.memory import MemorySnapshot, StoreWrite
 
 ILLEGAL_FUNCTION = 1
@@ -130,6 +131,10 @@ def _write(fc: int, pdu: bytes, rmap: RegisterMap) -> bytes | WriteRequest:
     name = COILS if fc in (5, 15) else HOLDING
     if not rmap.protection.allows(name, start, count):
         return exception(fc, rmap.protection.refuse_with)
+    cmd = rmap.status.command_register
+    if name == HOLDING and start <= cmd < start + count and \
+            values[cmd - start] != CMD_NONE and values[cmd - start] not in COMMANDS:
+        return exception(fc, ILLEGAL_DATA_VALUE)  # not a PLC command
     return WriteRequest((StoreWrite(table.store, start, values),), reply)
 
 

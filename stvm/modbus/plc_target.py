@@ -5,7 +5,8 @@ plant's potentiometer counts (and discrete inputs) into %IW/%I; after them it ha
 image to the plant and lets it integrate over the tick. :class:`PlcTarget` is the
 :class:`~stvm.modbus.host.ScanTarget` over a Plc: one host scan is one Plc tick; in STOP and
 FAULT an idle tick runs the same hooks around no program, with the outputs in their safe state
-(the Plc's public API only: ``scan``, ``stop``, ``run``, ``memory``, ``tick_ns``).
+(the Plc's public API only: ``scan``, ``stop``, ``run``, ``warm_restart``, ``cold_restart``,
+``memory``, ``tick_ns``).
 """
 
 from __future__ import annotations
@@ -69,3 +70,11 @@ class PlcTarget:
 
     def run(self) -> None:
         self.plc.run()  # STOP -> RUN, %S13 set for the first scan
+
+    def restart(self, cold: bool) -> None:
+        """Cold: every variable and memory word to its initial value. Warm: RETAIN variables and
+        %M/%MW kept. Either clears a fault and ends in RUN (the Plc's own restarts)."""
+        if cold:
+            self.plc.cold_restart()
+        else:
+            self.plc.warm_restart()

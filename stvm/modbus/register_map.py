@@ -10,7 +10,9 @@ memory table has nothing (the seed uses %MW0..%MW702 and %MF up to %MF2156 = wor
 Its layout is :class:`StatusBlock`; docs/modbus.md documents it register by register.
 
 A write-protection map refuses writes outside HMI-writable ranges with exception 02 (or 01); by
-default everything is writable except the status block, which the host owns.
+default everything is writable except the status block, which the host owns, but for its
+control word (PLC RUN/STOP/restart requests). The status block is never writable, whatever a
+protection file says; the control word is writable only when a file lists it.
 """
 
 from __future__ import annotations
@@ -49,31 +51,49 @@ class Table:
 class StatusBlock:
     """Where the scan host publishes its state, as offsets from ``base`` (a %MW index).
 
-    Double words (scan counter, times, overruns) are low word first, like a Twido %MD.
-    The POU name is ASCII, two characters per register, high byte first (as mbpoll and most HMIs
-    show strings), NUL padded.
+    Double words (counters, times) are low word first, like a Twido %MD. The POU name is ASCII,
+    two characters per register, high byte first (as mbpoll and most HMIs show strings), NUL
+    padded. ``COMMAND`` is the one register an HMI may write (:data:`COMMANDS`); the host
+    executes the command between scans, then clears the register.
     """
 
-    base: int = 2980
-    STATE: ClassVar[int] = 0            # 0 STOP, 1 RUN, 2 FAULT
-    SCAN_COUNT: ClassVar[int] = 1       # UDINT, 2 registers
-    LAST_SCAN_US: ClassVar[int] = 3     # UDINT microseconds
-    MAX_SCAN_US: ClassVar[int] = 5      # UDINT microseconds
-    OVERRUNS: ClassVar[int] = 7         # UDINT
-    FAULT_CODE: ClassVar[int] = 9       # the number of the F1xxx code (1001 for F1001), 0 when none
-    FAULT_LINE: ClassVar[int] = 10
-    FAULT_COLUMN: ClassVar[int] = 11
-    FAULT_POU: ClassVar[int] = 12       # 8 registers, 16 ASCII characters
+    base: int = 2972
+    COMMAND: ClassVar[int] = 0          # write 1 RUN, 2 STOP, 3 warm restart, 4 cold restart
+    COMMAND_COUNT: ClassVar[int] = 1    # commands executed (wraps at 65536)
+    COMMAND_LAST: ClassVar[int] = 2     # the last command executed
+    COMMAND_RESULT: ClassVar[int] = 3   # its result: 0 done, 1 refused, 2 failed
+    SKIPPED: ClassVar[int] = 4          # UDINT: periods in which no tick could start
+    IDLE_TICKS: ClassVar[int] = 6       # UDINT: ticks without the program (STOP, FAULT)
+    STATE: ClassVar[int] = 8            # 0 STOP, 1 RUN, 2 FAULT
+    SCAN_COUNT: ClassVar[int] = 9       # UDINT, 2 registers
+    LAST_SCAN_US: ClassVar[int] = 11    # UDINT microseconds
+    MAX_SCAN_US: ClassVar[int] = 13     # UDINT microseconds
+    OVERRUNS: ClassVar[int] = 15        # UDINT
+    FAULT_CODE: ClassVar[int] = 17      # the number of the F1xxx code (1001 for F1001), 0 when none
+    FAULT_LINE: ClassVar[int] = 18
+    FAULT_COLUMN: ClassVar[int] = 19
+    FAULT_POU: ClassVar[int] = 20       # 8 registers, 16 ASCII characters
     POU_REGISTERS: ClassVar[int] = 8
-    SIZE: ClassVar[int] = 20
+    SIZE: ClassVar[int] = 28
 
     @property
     def registers(self) -> range:
         return range(self.base, self.base + self.SIZE)
 
+    @property
+    def command_register(self) -> int:
+        return self.base + self.COMMAND
+
 
 STATE_STOP, STATE_RUN, STATE_FAULT = 0, 1, 2
 STATE_NAMES = {STATE_STOP: "STOP", STATE_RUN: "RUN", STATE_FAULT: "FAULT"}
+
+#: The control word's commands (0 = none). A restart clears a FAULT and ends in RUN.
+CMD_NONE, CMD_RUN, CMD_STOP, CMD_WARM_RESTART, CMD_COLD_RESTART = 0, 1, 2, 3, 4
+COMMANDS = {CMD_RUN: "run", CMD_STOP: "stop", CMD_WARM_RESTART: "warm restart",
+            CMD_COLD_RESTART: "cold restart"}
+RESULT_DONE, RESULT_REFUSED, RESULT_FAILED = 0, 1, 2
+RESULT_NAMES = {RESULT_DONE: "done", RESULT_REFUSED: "refused", RESULT_FAILED: "failed"}
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,9 +176,18 @@ class RegisterMap:
         if not 0 <= base <= sizes["words"] - StatusBlock.SIZE:
             raise ValueError(f"status block at {base} does not fit %MW0..%MW{sizes['words'] - 1}")
         status = StatusBlock(base)
+        owned = range(status.base + 1, status.base + StatusBlock.SIZE)  # all but COMMAND
         if protection is None:
             protection = WriteProtection(holding_registers=_without(range(sizes["words"]),
-                                                                    status.registers))
+                                                                    owned))
+        elif protection.holding_registers is not None:
+            # the host owns the status block: never writable, whatever the file says
+            protection = WriteProtection(
+                tuple(p for r in protection.holding_registers for p in _without(r, owned)),
+                protection.coils, protection.refuse_with)
+        else:
+            protection = WriteProtection(_without(range(sizes["words"]), owned),
+                                         protection.coils, protection.refuse_with)
         return cls(prof, tables, status, protection)
 
     def table_for(self, function_code: int) -> Table | None:
@@ -167,7 +196,8 @@ class RegisterMap:
 
 
 def _without(whole: range, hole: range) -> tuple[range, ...]:
-    parts = (range(whole.start, hole.start), range(hole.stop, whole.stop))
+    parts = (range(whole.start, min(whole.stop, hole.start)),
+             range(max(whole.start, hole.stop), whole.stop))
     return tuple(r for r in parts if len(r))
 
 
@@ -187,4 +217,8 @@ def status_registers_for(words: Sequence[int], status: StatusBlock) -> dict[str,
         "fault_code": words[b + status.FAULT_CODE], "fault_line": words[b + status.FAULT_LINE],
         "fault_column": words[b + status.FAULT_COLUMN],
         "fault_pou": raw.rstrip(b"\0").decode("ascii", "replace"),
+        "command_count": words[b + status.COMMAND_COUNT],
+        "command_last": words[b + status.COMMAND_LAST],
+        "command_result": words[b + status.COMMAND_RESULT],
+        "skipped": u32(status.SKIPPED), "idle_ticks": u32(status.IDLE_TICKS),
     }

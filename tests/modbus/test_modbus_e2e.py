@@ -43,7 +43,7 @@ def served() -> Iterator[int]:
 
 def test_hmi_when_pick_and_place_then_cycle_completes_through_the_slave(served: int) -> None:
     with HmiClient("127.0.0.1", served, timeout=3) as hmi:
-        before = hmi.status()
+        before = hmi.wait_for(lambda s: s.plc["scan_count"] >= 1, timeout=10, poll=0.02)
         assert before.plc["state"] == "RUN" and before.steps == (0,)
         hmi.pick_place(PICK, PLACE, REST)
         phases: list[int] = []
@@ -132,3 +132,33 @@ def test_serve_when_rtu_on_a_pty_then_answers_as_slave_1() -> None:
         proc.wait(10)
         os.close(master)
         os.close(slave)
+
+
+def test_hmi_cli_when_plc_stop_run_restart_then_states(served: int) -> None:
+    """Last in this module: it restarts the shared server's PLC."""
+    run = [sys.executable, "-m", "stvm", "hmi", "--port", str(served)]
+
+    def hmi(*words: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(run + list(words), capture_output=True, text=True, timeout=30,
+                              cwd=ROOT)
+
+    done = hmi("plc-stop")
+    assert done.returncode == 0 and "PLC stop: PLC STOP" in done.stdout, done.stderr
+    with HmiClient("127.0.0.1", served, timeout=3) as client:
+        first = client.plc_status()
+        time.sleep(0.3)
+        st = client.status()
+        assert st.plc["state"] == "STOP" and st.plc["idle_ticks"] > first["idle_ticks"]
+        assert st.plc["scan_count"] == first["scan_count"]  # no program scans in STOP
+    done = hmi("plc-status")
+    assert done.returncode == 0 and "PLC STOP" in done.stdout and "idle ticks" in done.stdout
+    done = hmi("status")
+    assert done.returncode == 0 and "PLC STOP" in done.stdout
+    done = hmi("plc-run")
+    assert done.returncode == 0 and "PLC run: PLC RUN" in done.stdout
+    done = hmi("plc-restart", "--cold")
+    assert done.returncode == 0 and "PLC cold restart: PLC RUN" in done.stdout
+    done = hmi("plc-restart")
+    assert done.returncode == 0 and "PLC warm restart: PLC RUN" in done.stdout
+    done = hmi("--cold", "plc-run")
+    assert done.returncode == 2 and "--cold goes with plc-restart" in done.stderr

@@ -77,11 +77,32 @@ def test_server_when_write_protected_then_exception_02_or_01() -> None:
             r.host.close()
 
 
-def test_server_when_default_map_then_status_block_refused(rig: Rig) -> None:
-    base = rig.server.rmap.status.base
+def test_server_when_default_map_then_status_block_refused_but_control_word(rig: Rig) -> None:
+    status = rig.server.rmap.status
+    base = status.base
     with rig.raw() as s:
-        assert transact(s, struct.pack(">BHH", 6, base, 2)) == bytes((0x86, 2))
+        for reg in range(base + 1, base + status.SIZE):
+            assert transact(s, struct.pack(">BHH", 6, reg, 2)) == bytes((0x86, 2)), reg
         assert transact(s, struct.pack(">BHH", 6, base - 1, 2))[0] == 6
+        # the control word takes PLC commands only, one register at a time
+        assert transact(s, struct.pack(">BHH", 6, base, 9)) == bytes((0x86, 3))
+        assert transact(s, struct.pack(">BHHBHH", 16, base, 2, 4, 2, 0)) == bytes((0x90, 2))
+        assert transact(s, struct.pack(">BHHBHH", 16, base - 1, 2, 4, 5, 9)) == bytes((0x90, 3))
+        assert transact(s, struct.pack(">BHH", 6, base, 0))[0] == 6  # no command
+        assert transact(s, struct.pack(">BHH", 6, base, 2))[0] == 6  # STOP
+    assert rig.host.state == 0 and rig.host.command_count == 1
+    assert rig.host.memory.words[base - 1] == 2 and rig.host.memory.words[base] == 0
+
+
+def test_register_map_when_protection_file_lists_status_block_then_still_refused() -> None:
+    prot = WriteProtection(parse_ranges(["0-2999"]), None, 2)
+    rmap = RegisterMap.for_profile("twido", prot)
+    base = rmap.status.base
+    assert rmap.protection.allows("holding_registers", 0, base + 1)  # control word listed
+    assert not rmap.protection.allows("holding_registers", base + 1, 1)
+    assert not rmap.protection.allows("holding_registers", 2999, 1)
+    only_hmi = RegisterMap.for_profile("twido", WriteProtection(parse_ranges(["130-135"])))
+    assert not only_hmi.protection.allows("holding_registers", base, 1)  # not listed
 
 
 def test_server_when_unit_ids_restricted_then_others_get_0b() -> None:

@@ -93,7 +93,7 @@ def test_host_when_scan_longer_than_period_then_overrun_counted() -> None:
 def test_register_map_when_status_block_does_not_fit_then_error() -> None:
     with pytest.raises(ValueError):
         RegisterMap.for_profile("twido", status_base=2990)
-    assert RegisterMap.for_profile("twido").status == StatusBlock(2980)
+    assert RegisterMap.for_profile("twido").status == StatusBlock(2972)
     assert "coils" not in RegisterMap.for_profile("iec").tables
 
 

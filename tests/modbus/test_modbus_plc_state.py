@@ -7,9 +7,19 @@ import time
 
 import pytest
 
+from stvm.modbus.client import HmiClient
 from stvm.modbus.host import ScanHost
 from stvm.modbus.plc_target import PlantHook, PlcTarget
-from stvm.modbus.register_map import status_registers_for
+from stvm.modbus.register_map import (
+    CMD_COLD_RESTART,
+    CMD_RUN,
+    RESULT_DONE,
+    RESULT_REFUSED,
+    STATE_FAULT,
+    STATE_RUN,
+    status_registers_for,
+)
+from stvm.modbus.server import ModbusServer, ServerThread
 from stvm.project import load_source
 from stvm.runtime.memory import StoreWrite
 
@@ -112,4 +122,59 @@ def test_host_thread_when_stopped_then_idle_ticks_paced() -> None:
         assert plant.steps == host.idle_ticks and not plant.valve
         assert status_registers_for(host.snapshot.words, host.status)["state"] == "STOP"
     finally:
+        host.close()
+
+
+# --- the control word: RUN, STOP, warm and cold restart -------------------------------------
+def test_host_when_faulted_then_run_refused_and_restarts_clear_the_fault() -> None:
+    host, plant = make_host()
+    host.step(3)
+    host.submit([StoreWrite("words", 20, (1,))]).result(1)
+    host.step(1)
+    assert host.state == STATE_FAULT
+    assert host.command(CMD_RUN) == RESULT_REFUSED and host.state == STATE_FAULT
+    # a warm restart keeps %MW: the trip word is still 1, so the next scan faults again
+    assert host.restart_plc(cold=False) and host.state == STATE_RUN and host.fault is None
+    host.step(1)
+    assert host.state == STATE_FAULT
+    host.submit([StoreWrite("words", 20, (0,))]).result(1)
+    assert host.restart_plc(cold=False)
+    n = host.memory["%MW10"]
+    host.step(2)
+    assert host.state == STATE_RUN and host.memory["%MW10"] == n + 2 and plant.valve
+    assert host.restart_plc(cold=True)
+    assert host.memory["%MW10"] == 0 and host.scan_count == 0
+    host.step(1)
+    assert host.memory["%MW10"] == 1
+    st = status_registers_for(host.snapshot.words, host.status)
+    assert (st["command_count"], st["command_last"], st["command_result"]) == (
+        4, CMD_COLD_RESTART, RESULT_DONE)
+
+
+def test_modbus_when_control_word_written_then_plc_stops_runs_and_restarts() -> None:
+    host, plant = make_host()
+    thread = ServerThread(ModbusServer(host))
+    port = thread.start()[1]
+    host.start()
+    try:
+        with HmiClient("127.0.0.1", port, timeout=3) as hmi:
+            assert hmi.plc_stop()[0] == "done"
+            assert hmi.plc_status()["state"] == "STOP"
+            time.sleep(0.1)  # the outputs reach the plant at the next (idle) tick
+            assert hmi.plc_status()["idle_ticks"] >= 3 and not plant.valve
+            assert hmi.plc_run()[0] == "done" and hmi.plc_status()["state"] == "RUN"
+            hmi.write_words(20, [1])
+            deadline = time.monotonic() + 2
+            while hmi.plc_status()["state"] != "FAULT":
+                assert time.monotonic() < deadline
+                time.sleep(0.01)
+            result, st = hmi.plc_run()
+            assert result == "refused" and st["state"] == "FAULT" and st["fault_code"] == 1001
+            hmi.write_words(20, [0])
+            result, st = hmi.plc_restart(cold=True)
+            assert result == "done" and st["state"] == "RUN" and st["fault_code"] == 0
+            time.sleep(0.05)
+            assert hmi.plc_status()["state"] == "RUN" and host.memory["%MW10"] >= 1
+    finally:
+        thread.stop()
         host.close()

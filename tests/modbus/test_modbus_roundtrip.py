@@ -101,7 +101,7 @@ def test_status_block_when_scanning_then_run_and_counts(rig: Rig, client: Modbus
 
     wait_scans(rig, 3)
     base = rig.server.rmap.status.base
-    regs = client.read_holding_registers(base, count=20).registers
+    regs = client.read_holding_registers(base, count=rig.server.rmap.status.SIZE).registers
     status = status_registers_for([0] * base + regs, rig.server.rmap.status)
     assert status["state"] == "RUN" and status["scan_count"] >= 3
     assert status["fault_code"] == 0 and status["fault_pou"] == ""
