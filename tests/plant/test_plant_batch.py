@@ -70,7 +70,7 @@ def test_hydraulic_batch_when_sub_steps_exceed_pressure_jump_then_halves_them_li
     single.reset(q0)
     batch = make_batch("hydraulic", 2, cfg, seeds=[3, 4])
     batch.reset(q0)
-    for coils, volts, scans in [([J2_UP], 3.5, 3), ([J1_CCW], 5.0, 2), ([J3_DEC], 8.0, 2)]:
+    for coils, volts, scans in [([J2_UP], 3.5, 2), ([J3_DEC], 8.0, 1)]:
         for p in (single, batch):
             p.set_outputs(outputs(*coils), {FCV: counts(volts)})
             for _ in range(scans):

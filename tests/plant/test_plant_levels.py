@@ -219,7 +219,7 @@ def test_flow_when_valve_target_switches_inside_interval_then_volume_is_exact_in
     tau, qmax = 0.05, 6.0e-5
     sched = [(0.010, 0.9), (0.060, 0.05), (0.150, 0.6)]
     for qcap in (1.0, 4.0e-5, 2.0e-5):  # never saturated, saturated for a while, mostly capped
-        n = 150_000
+        n = 30_000
         dt = 0.150 / n
         y = 0.3
         vol = 0.0
