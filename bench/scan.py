@@ -1,13 +1,14 @@
 """Scan-time benchmark: generated code vs the same logic written by hand in Python.
 
-    python bench/scan.py [--scans N]
+    python bench/scan.py [--scans N] [--repeat R]
 
 Three reference programs: an arithmetic loop (DINT and REAL), an FB-heavy program (timers and
 counters), and one dominated by located-variable access (%MW/%MD/%MF/%M). Each is run through
 the whole engine (``plc.scan``: forcing, I/O hooks, statistics, the task loop included) and
 compared with a hand-written Python function implementing the same IEC semantics (integer
 wrapping, float32 rounding, the library's TON/CTU classes, the same memory image lists), timed
-in the same process. The figure is microseconds per scan, best of 5 runs; the ratio is
+in the same process. The figure is microseconds per scan, the best of ``--repeat`` runs (9),
+engine and hand-written runs interleaved so both see the same machine load; the ratio is
 engine / hand-written (target: at most 2).
 """
 
@@ -156,18 +157,22 @@ def located_hand(mem):
     return body
 
 
-def _best(fn, n: int, repeat: int = 5) -> float:
-    best = float("inf")
+def _best_pair(engine, hand, n: int, repeat: int) -> tuple[float, float]:
+    """Best time per call (us) of each, the runs interleaved (engine, hand, engine, ...) so that
+    both see the same machine load."""
+    best = [float("inf"), float("inf")]
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn(n)
-        best = min(best, time.perf_counter() - t0)
-    return best / n * 1e6
+        for i, fn in enumerate((engine, hand)):
+            t0 = time.perf_counter()
+            fn(n)
+            best[i] = min(best[i], time.perf_counter() - t0)
+    return best[0] / n * 1e6, best[1] / n * 1e6
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scans", type=int, default=2000)
+    ap.add_argument("--repeat", type=int, default=9, help="interleaved runs; the best counts")
     args = ap.parse_args(argv)
     n = args.scans
     print(f"{'program':<10} {'engine us/scan':>15} {'hand us/scan':>13} {'ratio':>7}")
@@ -195,8 +200,7 @@ def main(argv: list[str] | None = None) -> int:
                 for _ in range(k):
                     body()
 
-        engine = _best(plc.scan, n)
-        hand = _best(run_hand, n)
+        engine, hand = _best_pair(plc.scan, run_hand, n, args.repeat)
         ratios[name] = engine / hand
         print(f"{name:<10} {engine:>15.2f} {hand:>13.2f} {engine / hand:>7.2f}")
     print("ratios: " + ", ".join(f"{k} {v:.2f}x" for k, v in ratios.items()))

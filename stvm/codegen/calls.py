@@ -196,6 +196,9 @@ def store_expr(ctx: Ctx, target: n.Expr, code: str) -> str:
         g = ctx.resolve_global(sym)
         if g.location is None:
             dest = ctx.read_var(sym)
+            if sym.key in ctx.block.through:
+                raise CodegenError(f"{sym.name} is written through and cannot be an output "
+                                   f"target here", target.span)
             if dest.isidentifier():
                 if sym.key in ctx.block.cached:
                     ctx.block.assigned.add(sym.key)

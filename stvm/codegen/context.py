@@ -48,6 +48,9 @@ class Block:
     #: FOR control variables (cached local names) whose value is known to stay in lo..hi
     #: while the loop body runs: their index checks are provably redundant
     known_ranges: dict[str, tuple[int, int]] = field(default_factory=dict)
+    #: cached located variables written through to memory at each store (never loaded or
+    #: stored back; see ``pou._write_through``)
+    through: set[str] = field(default_factory=set)
     #: a loop of this block got a watchdog check (the block then sets up its counter)
     guarded: bool = False
 
@@ -131,6 +134,9 @@ class Ctx:
         code = self.read_var(sym)
         if self.owns(sym) and sym.key in self.block.cached:
             self.block.assigned.add(sym.key)
+            if sym.key in self.block.through and g.location is not None:
+                return [f"{code} = {value}", *located.write(g.location, g.type, code,
+                                                            self.temp())]
         return [f"{code} = {value}"]
 
     def cacheable(self, sym: m.VarSymbol, located_too: bool = False) -> bool:

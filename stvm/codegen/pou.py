@@ -175,6 +175,77 @@ def _used_symbols(ctx: Ctx, body: tuple[n.Node, ...]) -> list[m.VarSymbol]:
     return list(seen.values())
 
 
+def _write_through(ctx: Ctx, body: tuple[n.Node, ...], used: list[m.VarSymbol]) -> set[str]:
+    """Cached located scalars that need no load in the prologue: written straight through to
+    the memory image at each assignment (and kept in the local for later reads), so neither
+    loaded nor stored back. A variable qualifies when it is assigned only by plain ``:=`` (or
+    as an FB call's ``=>`` output), never inside a loop, and either is never read in the block
+    or its first appearance is a top-level ``v := <expression without v>``. A RETURN or a fault
+    before that assignment then leaves the memory untouched, as it should."""
+    located_keys = {u.key for u in used if u.location is not None and values.is_scalar(u.type)
+                    and not u.edge}
+    if not located_keys:
+        return set()
+    writes: set[int] = set()
+    bad: set[str] = set()
+    in_loop: set[int] = set()
+
+    def key_of(node: object) -> str | None:
+        sym = ctx.symbol(node)
+        return sym.key if isinstance(sym, m.VarSymbol) and sym.key in located_keys else None
+
+    for root in body:
+        for node in n.walk(root):
+            if isinstance(node, n.Assign) and isinstance(node.target, n.Name):
+                writes.add(id(node.target))
+            elif isinstance(node, n.CallStmt):
+                info = ctx.prog.call.get(id(node))
+                for tgt in (info.outputs.values() if info else ()):
+                    if isinstance(tgt, n.Name):
+                        writes.add(id(tgt))
+            elif isinstance(node, n.Call):
+                info = ctx.prog.call.get(id(node))
+                for tgt in (info.outputs.values() if info else ()):
+                    for sub in n.walk(tgt):
+                        k = key_of(sub)
+                        if k:
+                            bad.add(k)
+            if isinstance(node, n.For):
+                k = key_of(node.variable)
+                if k:
+                    bad.add(k)
+            if isinstance(node, (n.For, n.While, n.Repeat)):
+                in_loop.update(id(x) for x in n.walk(node))
+    reads: dict[str, int] = {}
+    for root in body:
+        for node in n.walk(root):
+            if not isinstance(node, (n.Name, n.Ident)):
+                continue
+            k = key_of(node)
+            if k is None:
+                continue
+            if id(node) in writes:
+                if id(node) in in_loop:
+                    bad.add(k)
+            else:
+                reads[k] = reads.get(k, 0) + 1
+    out: set[str] = set()
+    for k in located_keys - bad:
+        if not reads.get(k):
+            out.add(k)
+            continue
+        for root in body:
+            mentions = [x for x in n.walk(root) if isinstance(x, (n.Name, n.Ident))
+                        and key_of(x) == k]
+            if not mentions:
+                continue
+            if (isinstance(root, n.Assign) and isinstance(root.target, n.Name)
+                    and key_of(root.target) == k and len(mentions) == 1):
+                out.add(k)
+            break
+    return out
+
+
 def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
                       edges: list[m.VarSymbol] | None = None, span=None,
                       tail=None) -> None:
@@ -195,6 +266,7 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
         if e.key not in {u.key for u in used}:
             used.append(e)
     ctx.block.cached = {u.key for u in used}
+    ctx.block.through = _write_through(ctx, body, used)
     prologue_at = len(em._lines)
     em.line("try:")
     em.indent += 1
@@ -204,7 +276,7 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
     em.indent += 1
     back = [k for k in sorted(ctx.block.assigned) if k not in edge_keys]
     scalars = {u.key for u in used if values.is_scalar(u.type)}
-    back = [k for k in back if k in scalars]
+    back = [k for k in back if k in scalars and k not in ctx.block.through]
     by_key = {u.key: u for u in used}
     for k in back:
         loc = by_key[k].location
@@ -228,6 +300,8 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
             prologue.append((em.indent, f"_r = self.{u.key}", None))
             prologue.append((em.indent, f"{u.key} = {cond} self._m_{u.key}", None))
             prologue.append((em.indent, f"self._m_{u.key} = _r", None))
+        elif u.key in ctx.block.through:
+            continue
         elif u.location is not None:
             prologue.append((em.indent, f"{u.key} = {located.read(u.location, u.type)}", None))
         else:

@@ -89,6 +89,7 @@ class Plc:
         self._traces: list[Any] = []
         self._linemaps = self.generated.linemaps
         self._first_scan = True
+        self._sys_bits = True  # the first-scan system bits still need writing
         self._warm = False
         self._build()
         self.state = RUN
@@ -114,6 +115,11 @@ class Plc:
         self._accessors.clear()
         self.tick_ns = tick_of(self.tasks, self.cycle_ns)
         self._order = run_order(self.tasks)
+        #: what one tick runs: (task, interval or None for an event task, bound bodies)
+        self._plan = [(task, task.interval_ns, tuple(inst._body for _, inst in task.programs))
+                      for task in self._order]
+        sw = self.memory.swords
+        self._sw = sw if len(sw) > 32 else None
 
     def _make_tasks(self) -> None:
         prog = self.project.program
@@ -265,54 +271,63 @@ class Plc:
             batches, self._pending = self._pending, []
             for batch in batches:
                 mem.apply_writes(batch)
-        for hook in self._hooks:
+        hooks = self._hooks
+        for hook in hooks:
             hook.on_inputs(self)
         if self._forced:
             self._apply_forces()
         now = self.now_ns
         self.ns["_now"] = now
         sbits = mem.sbits
-        if len(sbits) > 13:
-            sbits[0] = 1 if (self._first_scan and not self._warm) else 0
-            sbits[1] = 1 if (self._first_scan and self._warm) else 0
-            sbits[13] = 1 if self._first_scan else 0
+        if self._sys_bits:  # %S0/%S1/%S13: set in the first scan, cleared in the next one
+            if len(sbits) > 13:
+                first = self._first_scan
+                sbits[0] = 1 if (first and not self._warm) else 0
+                sbits[1] = 1 if (first and self._warm) else 0
+                sbits[13] = 1 if first else 0
+            self._sys_bits = self._first_scan
+            self._first_scan = False
+        watchdog = self.watchdog_ns
         started = time.perf_counter_ns()
-        if self.watchdog_ns is not None:
-            self._deadline = started + self.watchdog_ns
+        if watchdog is not None:
+            self._deadline = started + watchdog
         if self.state == RUN:
             try:
-                for task in self._order:
-                    if task.due(now):
-                        for _, inst in task.programs:
-                            inst._body()
+                for task, interval, bodies in self._plan:
+                    if interval is None:
+                        if not task.due(now):
+                            continue
+                    elif now % interval:
+                        continue
+                    for body in bodies:
+                        body()
             except Exception as exc:  # noqa: BLE001 - every failure becomes a PLC fault
                 self._enter_fault(exc)
         elapsed = time.perf_counter_ns() - started
         if self._forced:
             self._apply_forces()
-        self._first_scan = False
         st = self.stats
         st.scans += 1
         st.last_ns = elapsed
-        st.max_ns = max(st.max_ns, elapsed)
-        st.min_ns = elapsed if st.scans == 1 else min(st.min_ns, elapsed)
+        sw = self._sw
+        if elapsed > st.max_ns:
+            st.max_ns = elapsed
+            if sw is not None:
+                sw[31] = min(elapsed // 1_000_000, 65535)
+        if elapsed < st.min_ns or st.scans == 1:
+            st.min_ns = elapsed
+            if sw is not None:
+                sw[32] = min(elapsed // 1_000_000, 65535)
+        if sw is not None:
+            ms = elapsed // 1_000_000
+            sw[30] = ms if ms < 65535 else 65535
         if elapsed > self.tick_ns:
             st.overruns += 1
             if len(sbits) > 19:
                 sbits[19] = 1
-        sw = mem.swords
-        if len(sw) > 32:
-            sw[30] = min(elapsed // 1_000_000, 65535)
-            sw[31] = min(st.max_ns // 1_000_000, 65535)
-            sw[32] = min(st.min_ns // 1_000_000, 65535)
-        if self.watchdog_ns is not None and elapsed > self.watchdog_ns and self.state == RUN:
-            from stvm.diagnostics import codes
-
-            self._set_fault(Fault(codes.FAULT_WATCHDOG.code, "<scan>", 0, 0,
-                                  f"scan took {elapsed / 1e6:.3f} ms, watchdog is "
-                                  f"{self.watchdog_ns / 1e6:.3f} ms",
-                                  scan=st.scans, time_ns=now))
-        for hook in self._hooks:
+        if watchdog is not None and elapsed > watchdog and self.state == RUN:
+            self._watchdog_fault(elapsed, now)
+        for hook in hooks:
             hook.on_outputs(self, self.tick_ns)
         for tr in self._traces:
             tr._record(st.scans, now)
@@ -320,6 +335,15 @@ class Plc:
         if self.state == FAULT:
             assert self.fault is not None
             raise PlcFault(self.fault)
+
+    def _watchdog_fault(self, elapsed: int, now: int) -> None:
+        from stvm.diagnostics import codes
+
+        assert self.watchdog_ns is not None
+        self._set_fault(Fault(codes.FAULT_WATCHDOG.code, "<scan>", 0, 0,
+                              f"scan took {elapsed / 1e6:.3f} ms, watchdog is "
+                              f"{self.watchdog_ns / 1e6:.3f} ms",
+                              scan=self.stats.scans, time_ns=now))
 
     def _wd_loop(self) -> int:
         """Called by guarded loops every ``GUARD_EVERY`` iterations (only with a watchdog):
@@ -383,6 +407,7 @@ class Plc:
         if self.state == STOP:
             self.state = RUN
             self._first_scan = True
+            self._sys_bits = True
 
     def cold_restart(self) -> None:
         """Everything to its initial value, memory cleared (constants kept), clock to 0."""
@@ -407,6 +432,7 @@ class Plc:
             restore(self, retained)
         self.now_ns = 0
         self._first_scan = True
+        self._sys_bits = True
         self._warm = warm
         self.stats = ScanStats()
         for tr in self._traces:

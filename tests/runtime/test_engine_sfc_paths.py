@@ -58,9 +58,10 @@ def test_step_path_when_chart_in_fb_instance_then_reachable_by_path_and_sfc():
 
 def test_step_path_when_traced_then_one_sample_per_scan():
     plc = start_st(_CHART)
-    plc["Main.go"] = True
     tr = plc.trace(["Main.STATE3.X", "Main.STATE3.T"])
-    plc.scan(3)
+    plc.scan()
+    plc["Main.go"] = True
+    plc.scan(2)
     assert tr["Main.STATE3.X"].tolist() == [False, True, True]
     assert tr["Main.STATE3.T"].tolist() == [0, 0, 10_000_000]
 
