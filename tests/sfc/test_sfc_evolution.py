@@ -18,8 +18,7 @@ def set_inputs(ins: Inputs, names: str) -> None:
 # LA(N) in L1, Stored(S) in L2 and Stored(R) in INIT, RP(P) counted in R2.
 REFERENCE = [
     # inputs TRUE in the scan, active steps after it,  LA,    Stored, RP runs so far
-    ("start",              "INIT",                     False, False, 0),  # initial scan: no evolution
-    ("start",              "L1 R1",                    True,  False, 0),  # divergence; L1's N in the same scan
+    ("start",              "L1 R1",                    True,  False, 0),  # scan 1 tests INIT's transitions; L1's N runs
     ("a b",                "L2 R2",                    False, True,  1),  # both branches move together
     ("a b c join",         "L2 R3",                    False, True,  1),  # one step per branch; join not yet enabled
     ("join",               "END",                      False, True,  1),  # convergence once both inputs active
@@ -145,7 +144,7 @@ def test_scan_when_chain_of_true_conditions_then_one_step_per_scan() -> None:
     for k in range(4):
         c.scan(k * SCAN)
         seen.append(c.active_steps)
-    assert seen == [("S0",), ("S1",), ("S2",), ("S3",)]
+    assert seen == [("S1",), ("S2",), ("S3",), ("S3",)]
 
 
 def test_scan_when_swap_transitions_both_clear_then_they_clear_simultaneously() -> None:
@@ -154,7 +153,6 @@ def test_scan_when_swap_transitions_both_clear_then_they_clear_simultaneously() 
                              tr("B", "D", lambda: True)])
     c.scan(0)
     c.scan(SCAN)
-    c.scan(2 * SCAN)
     assert c.active_steps == ("C", "D") and c.fired_names == ("#1", "#2")
 
 
@@ -163,9 +161,8 @@ def test_scan_when_condition_reads_step_flag_then_it_sees_start_of_scan_state() 
     c = chart("S0 S1 S2", [tr("S0", "S1", lambda: True), tr("S1", "S2", lambda: box["c"].x(1))])
     box["c"] = c
     c.scan(0)
+    assert c.active_steps == ("S1",)  # S1.X was FALSE at the start of the scan that set it
     c.scan(SCAN)
-    assert c.active_steps == ("S1",)
-    c.scan(2 * SCAN)
     assert c.active_steps == ("S2",)
 
 
@@ -176,10 +173,10 @@ def test_scan_when_loop_transition_reenters_step_then_time_restarts_and_p_fires_
               [assoc("S0", "P", "P")])
     c.scan(0)
     c.scan(SCAN)
-    assert (c.t(0), out["P"]) == (SCAN, 1)
+    assert (c.t(0), out.get("P", 0)) == (SCAN, 0)  # active from the start: no activation, no P
     ins["again"] = True
     c.scan(2 * SCAN)
-    assert (c.active_steps, c.t(0), out["P"]) == (("S0",), 0, 2)
+    assert (c.active_steps, c.t(0), out["P"]) == (("S0",), 0, 1)
 
 
 # ------------------------------------------------------------------ step.T
@@ -187,6 +184,7 @@ def test_step_time_when_active_then_counts_from_activation_and_resets_on_next_ac
     ins = Inputs()
     c = chart("S0 S1", [tr("S0", "S1", ins.cond("go")), tr("S1", "S0", ins.cond("back"))])
     c.scan(0)
+    assert c.elapsed("S0") == 0  # the initial step's T counts from the first scan
     ins["go"] = True
     c.scan(SCAN)
     assert c.elapsed("s1") == 0  # names are case-insensitive
@@ -233,10 +231,11 @@ def test_reset_flag_when_true_then_chart_returns_to_initial_step_and_outputs_off
     for k in range(3):
         c.scan(k * SCAN)
     assert (c.active_steps, out["Valve"], out["Kept"]) == (("MORE",), False, True)
+    assert out.get("Entry", 0) == 0  # IDLE was active from the start: no activation
     set_inputs(ins, "stop start")
     c.scan(3 * SCAN)
-    # back in IDLE, stored action cleared, the initial step's P action ran again
-    assert (c.active_steps, out["Valve"], out["Kept"], out["Entry"]) == (("IDLE",), False, False, 2)
+    # back in IDLE, stored action cleared; the reset activates IDLE, so its P action runs
+    assert (c.active_steps, out["Valve"], out["Kept"], out["Entry"]) == (("IDLE",), False, False, 1)
     c.scan(4 * SCAN)
     assert c.active_steps == ("IDLE",)  # held while the flag stays TRUE
     set_inputs(ins, "start")
@@ -252,22 +251,26 @@ def test_init_flag_when_true_then_initial_step_active_but_not_executed() -> None
     c.scan(SCAN)
     assert (c.active_steps, out.get("Entry", 0), out["Valve"]) == (("IDLE",), 0, False)
     set_inputs(ins, "start")
-    c.scan(2 * SCAN)
-    assert (c.active_steps, out["Entry"]) == (("IDLE",), 1)
-    c.scan(3 * SCAN)
-    assert c.active_steps == ("RUN",)
+    c.scan(2 * SCAN)  # released: the initial situation, as after a cold start
+    assert (c.active_steps, out.get("Entry", 0), out["Valve"]) == (("RUN",), 0, True)
 
 
-def test_reset_when_called_from_python_then_next_scan_is_initial_scan() -> None:
-    ins, out = Inputs(start=True), Outputs()
+def test_reset_when_called_from_python_then_next_scan_is_like_a_cold_start() -> None:
+    ins, out = Inputs(next=True), Outputs()
     c = seed_like(ins, out)
+    ins["start"] = True
     c.scan(0)
     c.scan(SCAN)
-    assert c.active_steps == ("RUN",)
+    assert c.active_steps == ("MORE",) and out["Kept"] is True
     c.reset()
-    assert c.active_steps == ("IDLE",) and out["Valve"] is False
+    assert c.active_steps == ("IDLE",) and (out["Valve"], out["Kept"]) == (False, False)
+    ins["start"] = False
     c.scan(2 * SCAN)
-    assert c.active_steps == ("IDLE",) and c.elapsed("IDLE") == 0
+    assert c.active_steps == ("IDLE",) and c.elapsed("IDLE") == 0 and out.get("Entry", 0) == 0
+    c.reset()
+    ins["start"] = True
+    c.scan(3 * SCAN)  # IDLE's transitions are tested in the first scan after the reset
+    assert c.active_steps == ("RUN",) and out["Valve"] is True
 
 
 # ------------------------------------------------------------------ malformed definitions

@@ -76,14 +76,14 @@ def test_st_chart_when_priority_written_then_it_beats_left_to_right() -> None:
     for _ in range(4):
         plc.scan()
         seen.append(plc.sfc("Main").active_steps)
-    assert seen == [("S0",), ("R",), ("P1", "P2"), ("J",)]
+    assert seen == [("R",), ("P1", "P2"), ("J",), ("J",)]
 
 
 def test_st_chart_when_no_priority_then_leftmost_true_branch_clears() -> None:
     plc = start(DIVERGE.replace("(PRIORITY := 1) ", ""))
     plc["Main.a"] = True
     plc["Main.b"] = True
-    plc.scan(2)
+    plc.scan()
     assert plc.sfc("Main").active_steps == ("L",)
 
 

@@ -4,8 +4,10 @@ Order of one scan (DESIGN.md section 7, the order matiec and Beremiz generate):
 
 1. **Reset requests.** ``SFCInit`` TRUE holds the chart in its initial situation (all steps off,
    every action's stored flags and timers cleared, BOOL actions written FALSE, the initial step
-   active but not executed) and the scan ends there. ``SFCReset`` TRUE, or :meth:`reset` from
-   Python, does the same and then carries on as the chart's first scan.
+   active but not executed) and the scan ends there. ``SFCReset`` TRUE does the same reset and
+   then treats it as a jump to the initial step: this scan is the initial step's activation scan
+   (steps 2 and 3 are skipped, its P actions run), so the chart stays there while the flag is
+   TRUE.
 2. **Transitions** are tested against the step states at the *start* of the scan. A transition
    is enabled when all its source steps are active; its condition is evaluated only then.
    Transitions are tried in priority order (explicit PRIORITY, smaller first, then source order);
@@ -19,9 +21,12 @@ Order of one scan (DESIGN.md section 7, the order matiec and Beremiz generate):
    step's N action runs in the very scan that activated it; then action bodies run and BOOL
    actions are written, in the order the actions are declared.
 
-The first scan after a cold start or a reset is the initial step's activation scan: step 2 and
-3 are skipped, so the initial step's actions run once (its P action fires) before any of its
-transitions is tested, as for every other step.
+**The first scan** after a cold start, after :meth:`reset` from Python, or after ``SFCInit``
+falls, starts from the initial situation, as in matiec (whose init code sets the initial step's
+X before the first execution, with ``prev_state`` 0, and whose body copies X into ``prev_state``
+before testing transitions): the initial step is active at the start of the scan, so its
+transitions are tested in that scan; it is not *activated* then (its P actions do not run, its
+``T`` counts from 0 in that scan), and its P0 actions run if it clears.
 
 Cost: a scan tests only the transitions leaving active steps (a per-step list, in evaluation
 order, built once) and evaluates only the actions that can be active: those associated with an
@@ -91,7 +96,7 @@ class ChartRuntime:
         self.now = 0
         self.scans = 0
         self.fired: tuple[int, ...] = ()
-        self._initialising = True
+        self._fresh = True  # the initial situation, not executed yet
         self._set_step(resolved.initial, True)
 
     # ------------------------------------------------------------------ reading
@@ -131,8 +136,9 @@ class ChartRuntime:
 
     # ------------------------------------------------------------------ control
     def reset(self) -> None:
-        """Return to the initial situation; the next scan is the initial step's activation
-        scan (what ``SFCReset`` does from ST, and what a cold start does)."""
+        """Return to the initial situation, as at a cold start: the initial step alone is
+        active, every action is cleared, and the next scan tests the initial step's
+        transitions (``SFCReset`` from ST differs: see :meth:`scan`)."""
         self._to_initial_situation()
 
     def scan(self, now: int) -> None:
@@ -144,15 +150,18 @@ class ChartRuntime:
             self._to_initial_situation()
             self.fired = ()
             return
+        initial = self.chart.initial
         if d.reset_flag is not None and d.reset_flag():
+            # a reset is a jump to the initial step: its activation scan, nothing tested
             self._to_initial_situation()
-        if self._initialising:
-            self._initialising = False
-            initial = self.chart.initial
+            self._fresh = False
             self._since[initial] = now
             self.fired = ()
             self._control((initial,), (), now)
             return
+        if self._fresh:  # the initial situation: active since before this scan, T from now
+            self._fresh = False
+            self._since[initial] = now
         activated, deactivated = self._clear(now)
         self._control(activated, deactivated, now)
 
@@ -171,7 +180,7 @@ class ChartRuntime:
         self._on_steps.clear()
         self._set_step(self.chart.initial, True)
         self._since[self.chart.initial] = self.now
-        self._initialising = True
+        self._fresh = True
         self._stored.clear()
         self._lit.clear()
         for state, action in zip(self._actions, self.definition.actions, strict=True):
