@@ -18,7 +18,6 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Union
 
 from stvm.source import NO_SPAN, Span
 
@@ -208,7 +207,7 @@ class OutputArg(Node):
     negated: bool = False
 
 
-Arg = Union[PositionalArg, NamedArg, OutputArg]
+Arg = PositionalArg | NamedArg | OutputArg
 
 
 @dataclass(slots=True)
@@ -219,11 +218,11 @@ class Call(Node):
     args: tuple[Arg, ...]
 
 
-Expr = Union[
-    IntLiteral, RealLiteral, BoolLiteral, StringLiteral, DurationLiteral, DateLiteral,
-    TimeOfDayLiteral, DateTimeLiteral, EnumLiteral, Name, Location, Member, BitAccess, Index,
-    Deref, Unary, Binary, Call,
-]
+Expr = (
+    IntLiteral | RealLiteral | BoolLiteral | StringLiteral | DurationLiteral | DateLiteral
+    | TimeOfDayLiteral | DateTimeLiteral | EnumLiteral | Name | Location | Member | BitAccess
+    | Index | Deref | Unary | Binary | Call
+)
 
 #: Binary operators by IEC precedence, loosest first; all are left-associative except "**".
 BINARY_PRECEDENCE: tuple[tuple[str, ...], ...] = (
@@ -281,7 +280,7 @@ class Range(Node):
     high: Expr
 
 
-CaseLabel = Union[Expr, Range]
+CaseLabel = Expr | Range
 
 
 @dataclass(slots=True)
@@ -340,7 +339,7 @@ class Empty(Node):
     """A lone ``;``."""
 
 
-Stmt = Union[Assign, CallStmt, If, Case, For, While, Repeat, Exit, Continue, Return, Empty]
+Stmt = Assign | CallStmt | If | Case | For | While | Repeat | Exit | Continue | Return | Empty
 
 
 # ============================================================================ types
@@ -401,7 +400,7 @@ class RefType(Node):
     target: TypeSpec
 
 
-TypeSpec = Union[NamedType, StringType, ArrayType, SubrangeType, EnumType, StructType, RefType]
+TypeSpec = NamedType | StringType | ArrayType | SubrangeType | EnumType | StructType | RefType
 
 
 # ============================================================================ initialisers
@@ -433,7 +432,7 @@ class StructInit(Node):
     fields: tuple[FieldInit, ...]
 
 
-Initializer = Union[Expr, ArrayInit, StructInit]
+Initializer = Expr | ArrayInit | StructInit
 
 
 # ============================================================================ declarations
@@ -528,7 +527,7 @@ class Action(Node):
     body: tuple[Stmt, ...]
 
 
-SfcElement = Union[Step, Transition, Action]
+SfcElement = Step | Transition | Action
 
 
 @dataclass(slots=True)
@@ -621,10 +620,10 @@ class Configuration(Node):
     resources: tuple[Resource, ...]
 
 
-Pou = Union[Function, FunctionBlock, Program]
+Pou = Function | FunctionBlock | Program
 #: Top-level elements. A top-level VarBlock (VAR_GLOBAL outside a configuration, as CODESYS
 #: global variable lists) is an extension: ``stvm check --strict`` reports it.
-TopLevel = Union[TypeBlock, Function, FunctionBlock, Program, Configuration, VarBlock]
+TopLevel = TypeBlock | Function | FunctionBlock | Program | Configuration | VarBlock
 
 
 @dataclass(slots=True)

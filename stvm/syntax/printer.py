@@ -16,6 +16,7 @@ moves to just before that statement: kept, in order, but not at the same column.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from stvm.syntax import literals as lit
@@ -23,6 +24,7 @@ from stvm.syntax import nodes as n
 from stvm.syntax.comments import Comment
 
 INDENT = "    "
+_BLANK_LINE = re.compile(r"\n[ \t\r\f]*\n")
 _PREC = {op: level + 1 for level, ops in enumerate(n.BINARY_PRECEDENCE) for op in ops}
 _UNARY_PREC = len(n.BINARY_PRECEDENCE) + 1
 _ATOM_PREC = _UNARY_PREC + 1
@@ -185,18 +187,30 @@ def _decl_text(d: n.VarDecl) -> str:
 class Printer:
     """Collects output lines; interleaves the source's comments when it has them."""
 
-    def __init__(self, comments: Sequence[Comment] = ()) -> None:
+    def __init__(self, comments: Sequence[Comment] = (), text: str = "") -> None:
         self.lines: list[str] = []
+        self.text = text  # the source, when formatting one: its blank lines are kept (one)
+        self.last_end = 0
         self.comments = sorted(comments, key=lambda c: c.start)
         self.next_comment = 0
+        self.trailers: dict[int, int] = {}  # output line -> length of its code part
 
     # -------------------------------------------------------------------- comments
+    def gap(self, offset: int) -> None:
+        """Keep one blank line where the source had at least one before ``offset``."""
+        if self.text and offset > self.last_end and self.lines and self.lines[-1] \
+                and _BLANK_LINE.search(self.text, self.last_end, offset):
+            self.lines.append("")
+        self.last_end = max(self.last_end, offset)
+
     def flush_before(self, offset: int, depth: int) -> None:
         while self.next_comment < len(self.comments) and \
                 self.comments[self.next_comment].start < offset:
             c = self.comments[self.next_comment]
             self.next_comment += 1
+            self.gap(c.start)
             self.lines.append(INDENT * depth + c.text.rstrip())
+            self.last_end = c.end
 
     def trailing(self, line: int, after: int, before: int = 1 << 62) -> None:
         while self.next_comment < len(self.comments):
@@ -205,6 +219,7 @@ class Printer:
                     or not self.lines:
                 return
             self.next_comment += 1
+            self.trailers[len(self.lines) - 1] = len(self.lines[-1])
             self.lines[-1] += " " + c.text.rstrip()
 
     def emit(self, depth: int, text: str, node: n.Node | None = None, *,
@@ -214,35 +229,52 @@ class Printer:
         A header line (``IF ... THEN``, ``VAR``) takes a comment on its own source line only
         when the comment comes before the first of ``children``.
         """
-        if node is not None and self.comments and node.span.line > 0:
+        if node is not None and node.span.line > 0:
             if end:
                 self.flush_before(node.span.end, depth + 1)
             else:
                 self.flush_before(node.span.start, depth)
+                self.gap(node.span.start)
         self.lines.append(INDENT * depth + text)
-        if node is not None and self.comments and node.span.line > 0:
+        if node is not None and node.span.line > 0:
             if end:
                 self.trailing(node.span.end_line, node.span.end)
+                self.last_end = max(self.last_end, node.span.end)
             else:
                 first = next((c.span.start for c in children if c.span.line > 0), node.span.end)
                 self.trailing(node.span.line, node.span.start, first)
 
     def emit_simple(self, depth: int, text: str, node: n.Node) -> None:
         """A line that holds all of ``node``: a comment after it on its last line trails it."""
-        if self.comments and node.span.line > 0:
+        if node.span.line > 0:
             self.flush_before(node.span.start, depth)
+            self.gap(node.span.start)
         self.lines.append(INDENT * depth + text)
-        if self.comments and node.span.line > 0:
+        if node.span.line > 0:
             self.trailing(node.span.end_line, node.span.start)
+            self.last_end = max(self.last_end, node.span.end)
 
     def finish(self) -> str:
         self.flush_before(1 << 62, 0)
+        self._align_trailers()
         return "\n".join(self.lines) + "\n"
+
+    def _align_trailers(self) -> None:
+        """Trailing comments on consecutive lines start in one column (as gofmt aligns them)."""
+        run: list[int] = []
+        for index in sorted(self.trailers) + [-2]:
+            if run and index != run[-1] + 1:
+                column = max(self.trailers[i] for i in run) + 1
+                for i in run:
+                    code = self.lines[i][: self.trailers[i]]
+                    self.lines[i] = code.ljust(column) + self.lines[i][self.trailers[i] + 1:]
+                run = []
+            run.append(index)
 
     # -------------------------------------------------------------------- units
     def unit(self, unit: n.CompilationUnit) -> str:
         for i, element in enumerate(unit.elements):
-            if i:
+            if i and self.lines[-1]:
                 self.lines.append("")
             self.top(element)
         return self.finish()
@@ -444,9 +476,10 @@ def _assoc(a: n.ActionAssoc) -> str:
     return f"{a.action}({', '.join(parts)});"
 
 
-def print_unit(unit: n.CompilationUnit, comments: Sequence[Comment] = ()) -> str:
-    """Canonical ST for ``unit``; with ``comments`` (from parsing), they are put back in."""
-    return Printer(comments).unit(unit)
+def print_unit(unit: n.CompilationUnit, comments: Sequence[Comment] = (), text: str = "") -> str:
+    """Canonical ST for ``unit``; with ``comments`` (from parsing), they are put back in,
+    and with the source ``text``, a blank line stays wherever it had blank lines."""
+    return Printer(comments, text).unit(unit)
 
 
 def format_source(text: str, path: str = "<string>") -> tuple[str | None, list]:
@@ -457,4 +490,4 @@ def format_source(text: str, path: str = "<string>") -> tuple[str | None, list]:
     if not result.ok:
         return None, result.diagnostics
     assert result.unit is not None
-    return print_unit(result.unit, result.comments), result.diagnostics
+    return print_unit(result.unit, result.comments, text), result.diagnostics

@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import pytest
 import syntax_strategies as gen
 from hypothesis import HealthCheck, given, settings
 
@@ -96,3 +97,24 @@ def test_format_source_when_syntax_error_then_no_text_and_diagnostics():
     formatted, diags = format_source("PROGRAM P x := ; END_PROGRAM")
     assert formatted is None
     assert [d.code.code for d in diags] == ["S0001"]
+
+
+_CORPUS = sorted(FIXTURES.glob("*.st")) + sorted(
+    (Path(__file__).resolve().parents[2] / "st_src").glob("*.st"))
+
+
+@pytest.mark.parametrize("path", _CORPUS, ids=lambda p: p.name)
+def test_format_source_when_real_sources_then_idempotent_same_ast_and_comments(path):
+    text = path.read_text()
+    original = parse(text)
+    once, _ = format_source(text)
+    again = parse(once)
+    assert again.unit == original.unit
+    assert [c.text.rstrip() for c in again.comments] == [c.text.rstrip() for c in original.comments]
+    assert format_source(once)[0] == once
+
+
+def test_format_source_when_blank_lines_between_statements_then_one_is_kept():
+    text = "PROGRAM P\nx := 1;\n\n\n\ny := 2;\nz := 3;\nEND_PROGRAM\n"
+    formatted, _ = format_source(text)
+    assert formatted == "PROGRAM P\n    x := 1;\n\n    y := 2;\n    z := 3;\nEND_PROGRAM\n"
