@@ -8,7 +8,8 @@ be torn by a scan, and a read could mix two scans. So only the host thread touch
   ``apply_writes`` call, so every register of one request lands in the same scan;
 - after every scan (and after applying writes) the host publishes an immutable
   :class:`~stvm.runtime.memory.MemorySnapshot`; reads see one scan's image, never a mix;
-- the host also writes the status block (state, scan counter, scan times, overruns, fault);
+- the host also writes the status block (state, scan counter, scan times, overruns, skipped
+  periods, fault);
 - a PLC command written to the status block's control word (RUN, STOP, warm or cold restart)
   is executed between scans, right after the write that carried it, before its reply is sent.
 
@@ -62,6 +63,9 @@ class ScanTarget(Protocol):
 
     # Optional: ``idle()`` -- one tick without the program (STOP, FAULT): outputs off, inputs
     # latched, the plant integrated. A target without it simply has nothing to move.
+    # ``scan_stats() -> (last_ns, max_ns, overruns)`` -- the target's own scan figures (a Plc's:
+    # program execution time, and scans whose execution exceeded the task period, %S19); without
+    # it the host times ``scan()`` against its own period.
     # ``stop()``/``run()`` -- told when the host switches; ``restart(cold: bool)`` -- a warm or
     # cold restart that ends in RUN and clears a fault (default: ``memory.reset(cold)``).
 
@@ -114,7 +118,8 @@ class ScanHost:
         self.command_result = RESULT_DONE
         self.last_scan_us = 0
         self.max_scan_us = 0
-        self.overruns = 0
+        self.overruns = 0  # scans whose execution exceeded the period (the PLC's %S19 count)
+        self.skipped = 0  # periods in which no tick could start (wall clock, see _loop)
         self.fault: Any = None  # a stvm.runtime.faults.Fault, or an exception when not a PlcFault
         self._pending: deque[tuple[Sequence[StoreWrite], Future[None]]] = deque()
         self._cond = threading.Condition()
@@ -222,7 +227,7 @@ class ScanHost:
         self.fault = None
         self.state = STATE_RUN
         self.scan_count = self.idle_ticks = 0
-        self.last_scan_us = self.max_scan_us = self.overruns = 0
+        self.last_scan_us = self.max_scan_us = self.overruns = self.skipped = 0
         self._changed()
         return RESULT_DONE
 
@@ -296,10 +301,17 @@ class ScanHost:
             self.fault = getattr(exc, "fault", exc)
             self.state = STATE_FAULT
             self.memory.clear_outputs()
-        us = (time.perf_counter_ns() - t0) // 1000
+        elapsed = time.perf_counter_ns() - t0
         self.scan_count += 1
-        self.last_scan_us = us
-        self.max_scan_us = max(self.max_scan_us, us)
+        stats = getattr(self.target, "scan_stats", None)
+        if stats is not None:  # the PLC's own figures: the ones behind %SW30/%SW31 and %S19
+            last_ns, max_ns, self.overruns = stats()
+            self.last_scan_us, self.max_scan_us = last_ns // 1000, max_ns // 1000
+        else:  # a target without them: the scan's wall time against the host's period
+            self.last_scan_us = elapsed // 1000
+            self.max_scan_us = max(self.max_scan_us, self.last_scan_us)
+            if elapsed > self.period_s * 1e9:
+                self.overruns += 1
         self._publish()
 
     def _loop(self) -> None:
@@ -316,12 +328,14 @@ class ScanHost:
             with self._busy:
                 self._drain()
                 if time.monotonic() >= next_tick:
-                    run = self.state == STATE_RUN
                     self._tick_once()
-                    next_tick += self.period_s
-                    if run and time.monotonic() > next_tick:  # overran its period
-                        self.overruns += 1
-                        next_tick = time.monotonic() + self.period_s
+                    # Phase kept: the next tick starts on the next period boundary still ahead.
+                    # Boundaries that passed while this tick ran (or before it could start)
+                    # are skipped periods: the soft PLC did not keep real time.
+                    late = int((time.monotonic() - next_tick) // self.period_s)
+                    next_tick += (late + 1) * self.period_s
+                    if late:
+                        self.skipped += late
                         self._publish()
 
     def _drain(self) -> None:
@@ -368,6 +382,7 @@ class ScanHost:
         w[b + s.COMMAND_COUNT] = self.command_count & 0xFFFF
         w[b + s.COMMAND_LAST] = self.command_last
         w[b + s.COMMAND_RESULT] = self.command_result
+        u32(s.SKIPPED, self.skipped)
         u32(s.IDLE_TICKS, self.idle_ticks)
         w[b + s.STATE] = self.state
         u32(s.SCAN_COUNT, self.scan_count)

@@ -56,6 +56,12 @@ class PlcTarget:
     def scan(self) -> None:
         self.plc.scan(1)
 
+    def scan_stats(self) -> tuple[int, int, int]:
+        """The Plc's own figures: last and max execution time of the tasks (ns, %SW30/%SW31)
+        and its overrun count (executions longer than the task period, the %S19 count)."""
+        st = self.plc.stats
+        return st.last_ns, st.max_ns, st.overruns
+
     def idle(self) -> None:
         """STOP or FAULT: outputs off, inputs latched, the plant integrated over one tick."""
         plc = self.plc

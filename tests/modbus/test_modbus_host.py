@@ -85,9 +85,10 @@ def test_host_when_scan_longer_than_period_then_overrun_counted() -> None:
         time.sleep(0.2)
     finally:
         host.close()
-    assert host.overruns >= 3 and host.max_scan_us >= 20000
+    assert host.overruns == host.scan_count >= 3 and host.max_scan_us >= 20000
     st = status_registers_for(host.snapshot.words, host.status)
     assert st["overruns"] == host.overruns and st["max_scan_us"] >= 20000
+    assert st["skipped"] == host.skipped >= 3 * (host.scan_count - 1)  # 20 ms scans, 5 ms period
 
 
 def test_register_map_when_status_block_does_not_fit_then_error() -> None:

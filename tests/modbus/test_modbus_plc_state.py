@@ -178,3 +178,55 @@ def test_modbus_when_control_word_written_then_plc_stops_runs_and_restarts() -> 
     finally:
         thread.stop()
         host.close()
+
+
+# --- overruns (the PLC's %S19 count) vs skipped periods (the host's real-time lag) ----------
+ST_BUSY = """
+PROGRAM Main
+    VAR
+        i : DINT;
+        x : DINT;
+        n AT %MW10 : INT;
+    END_VAR
+    FOR i := 1 TO 50000 DO
+        x := x + 1;
+    END_FOR;
+    n := n + 1;
+END_PROGRAM
+"""
+
+
+def test_host_when_program_longer_than_task_period_then_overruns_are_the_plcs() -> None:
+    plc = load_source(ST_BUSY).start(cycle="T#1ms")  # 50000 iterations take well over 1 ms
+    target = PlcTarget(plc)
+    host = ScanHost(target, period_s=0.5)  # slow motion: the wall period is not the issue
+    host.step(3)
+    st = status_registers_for(host.snapshot.words, host.status)
+    assert plc.stats.overruns == 3 and st["overruns"] == 3 and host.overruns == 3
+    assert plc.memory["%S19"] is True
+    # the scan times shown are the PLC's (%SW30/%SW31 in ms)
+    assert st["last_scan_us"] == plc.stats.last_ns // 1000
+    assert st["max_scan_us"] == plc.stats.max_ns // 1000 >= 1000
+    assert st["skipped"] == 0
+
+
+class SlowPlant(LoadPlant):
+    def step(self, dt: float) -> None:
+        time.sleep(0.025)  # the plant model takes 2.5 periods of wall time
+        super().step(dt)
+
+
+def test_host_when_plant_slower_than_period_then_skipped_periods_not_overruns() -> None:
+    plc = load_source(ST_LIFT).start(cycle="T#10ms")
+    target = PlcTarget(plc, [PlantHook(SlowPlant())])
+    host = ScanHost(target, period_s=0.01)
+    host.start()
+    try:
+        time.sleep(0.3)
+    finally:
+        host.close()
+    st = status_registers_for(host.snapshot.words, host.status)
+    assert host.scan_count >= 3
+    assert st["overruns"] == plc.stats.overruns == 0  # the program itself is quick
+    assert plc.memory["%S19"] is False
+    assert st["skipped"] == host.skipped >= 2 * host.scan_count - 2  # 2 of every 3 periods
