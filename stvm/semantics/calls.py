@@ -220,16 +220,40 @@ class CallMixin:
         nonformal = bool(args) and not seen_named
         return bound, outs, frozenset(negated), nonformal
 
-    def _bind_output(self: Resolver, target: n.Expr, ptype: t.Type, sc: Scope,
-                     name: str) -> None:
+    def _bind_output(self: Resolver, target: n.Expr, ptype: t.Type | str, sc: Scope,
+                     name: str, negated: bool = False) -> t.Type:
+        """Check ``name => target``: the output's value must widen to the target's type; a
+        widening is recorded as ``coerce[id(target)]`` (the target's type, which the output's
+        value is converted to on the store). ``ptype`` may be a generic family (``SPLIT_TOD``'s
+        ``HOUR : ANY_INT``): the target's type then chooses the concrete type, which must
+        belong to it. Returns the output's concrete type."""
         ttype = self.lvalue(target, sc)
+        if isinstance(ptype, str):  # a generic output: the target decides
+            if isinstance(ttype, t.ErrorT):
+                return t.ERROR
+            tb = t.base_of(ttype)
+            if isinstance(tb, t.Elementary) and t.in_family(tb, ptype):
+                return tb
+            self.report(codes.TYPE_MISMATCH, target.span,
+                        f"output '{name}' is {ptype} but its target is {ttype}",
+                        hint=f"bind it to a variable of a type in {ptype}")
+            return t.ERROR
         if isinstance(ttype, t.ErrorT) or isinstance(ptype, t.ErrorT):
-            return
+            return ptype
+        if negated and t.base_of(ptype) != t.BOOL:
+            self.report(codes.TYPE_MISMATCH, target.span,
+                        f"output '{name}' is {ptype}: only a BOOL output can be negated")
+            return ptype
         if not t.can_widen(ptype, ttype):
             conv = t.conversion_name(ptype, ttype)
             self.report(codes.TYPE_MISMATCH, target.span,
                         f"output '{name}' is {ptype} but its target is {ttype}",
                         hint=f"use an intermediate variable and {conv}(...)" if conv else None)
+            return ptype
+        src, dst = t.base_of(ptype), t.base_of(ttype)
+        if isinstance(src, t.Elementary) and isinstance(dst, t.Elementary) and src != dst:
+            self.prog.coerce[id(target)] = dst
+        return ptype
 
     def _bind_in_out(self: Resolver, arg: n.Expr, ptype: t.Type, sc: Scope,
                      name: str) -> None:
@@ -264,7 +288,8 @@ class CallMixin:
             else:
                 self.use(arg, sc, self.var_type(v), f"parameter '{pname}'")
         for pname, target in outs.items():
-            self._bind_output(target, self.var_type(by_name[pname]), sc, pname)
+            self._bind_output(target, self.var_type(by_name[pname]), sc, pname,
+                              pname in negated)
         missing = [v.name for v in in_outs if v.name not in bound]
         if pou.kind == "FUNCTION" and nonformal:
             missing = [nm for nm in positional if nm not in bound]
@@ -388,9 +413,11 @@ class CallMixin:
                     self.conform(arg, typ, want, f"parameter '{name}' of {std.name}")
                 concrete[name] = want
         for name, target in outs.items():
-            ptype = t.elementary(param_of(name).type) or t.ERROR
-            self._bind_output(target, ptype, sc, name)
-            concrete[name] = ptype
+            p = param_of(name)
+            ptype: t.Type | str = t.elementary(p.type) or t.ERROR
+            if p.type in t.GENERIC_FAMILIES:
+                ptype = groups.get(p.binds or "") or p.type
+            concrete[name] = self._bind_output(target, ptype, sc, name, name in negated)
         ret: t.Type | None = None
         if std.returns is not None:
             if std.returns in t.GENERIC_FAMILIES:

@@ -16,7 +16,10 @@ units (the program keeps the units alive, so the ids stay valid):
 ``coerce[id(expr)] -> Type``
     Present only when the context widens the expression to another type: an INT argument to a
     REAL parameter, the INT side of ``INT + DINT``, the value of ``dint_var := int_var``,
-    a comparison's narrower operand. Absent means "used at its own type".
+    a comparison's narrower operand. Absent means "used at its own type". For an output
+    binding ``CV => r`` whose output type (in ``CallInfo.overload``) widens to the target's
+    type, ``coerce[id(r)]`` is the target's type: the output's value is converted to it on
+    the store (an INT ``CV`` into a REAL ``r`` becomes a float).
 ``symbol[id(node)] -> Symbol``
     For every ``Name``: a :class:`VarSymbol` (variable, parameter, global or the function's
     result), :class:`EnumValueSymbol` (unqualified enum value), :class:`StepSymbol` (a step
