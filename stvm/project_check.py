@@ -14,7 +14,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from stvm.diagnostics import Diagnostic, has_errors
-from stvm.diagnostics.codes import FILE_NO_SOURCES, FILE_NOT_FOUND, FILE_UNREADABLE
+from stvm.diagnostics.codes import (
+    FILE_NO_SOURCES,
+    FILE_NOT_FOUND,
+    FILE_UNREADABLE,
+    INTERNAL_ERROR,
+)
 from stvm.source import Span
 
 #: Codes that mean the command was used wrongly (exit status 2), not that the ST is wrong.
@@ -56,7 +61,8 @@ def collect_files(paths: Iterable[str | os.PathLike[str]]) -> tuple[list[str], l
             files.append(str(path))
         else:
             diags.append(Diagnostic(FILE_NOT_FOUND, where, f"no such file or directory: {path}"))
-    return files, diags
+    unique = list(dict.fromkeys(os.path.normpath(f) for f in files))  # a file named twice: once
+    return unique, diags
 
 
 def check(paths: Iterable[str | os.PathLike[str]], strict: bool = False,
@@ -84,10 +90,22 @@ def check(paths: Iterable[str | os.PathLike[str]], strict: bool = False,
 
 
 def _analyze(units: list, strict: bool, profile: str) -> list[Diagnostic]:
-    """The semantic stage (docs/contracts.md "semantics"), imported only when it runs."""
+    """The semantic stage (docs/contracts.md "semantics"), imported only when it runs.
+
+    A failure inside it is stvm's bug, not the user's: it becomes one S9001 diagnostic (exit
+    status 1 with a message to report) rather than a traceback.
+    """
     from stvm.semantics import AnalysisOptions, analyze
 
-    return list(analyze(units, AnalysisOptions(profile=profile, strict=strict)).diagnostics)
+    try:
+        return list(analyze(units, AnalysisOptions(profile=profile, strict=strict)).diagnostics)
+    except RecursionError:
+        message = "the program is nested too deeply for the checker"
+    except Exception as exc:  # noqa: BLE001 - see the docstring
+        message = f"internal error in semantic analysis: {type(exc).__name__}: {exc}"
+    first = units[0].span if units else Span("<sources>", 0, 0, 0, 0)
+    return [Diagnostic(INTERNAL_ERROR, Span(first.file, 1, 1, 1, 1), message,
+                       "please report this with the source that caused it")]
 
 
 def check_paths(paths: Iterable[str | os.PathLike[str]], strict: bool = False,

@@ -127,3 +127,8 @@ def test_stvm_check_process_when_run_then_exit_statuses_are_0_1_2(tmp_path):
                               capture_output=True, check=False).returncode
 
     assert (status(good), status(bad), status(str(tmp_path / "none.st"))) == (0, 1, 2)
+
+
+def test_check_when_file_given_twice_then_checked_once(tmp_path, capsys):
+    path = _write(tmp_path, "g.st", GOOD)
+    assert main(["check", path, str(tmp_path), path]) == 0
