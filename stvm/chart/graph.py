@@ -20,7 +20,7 @@ MAX_LABEL = 48
 class StepNode:
     name: str
     initial: bool
-    actions: tuple[str, ...]  # "N Valve", "L T#2s Pump", in source order
+    actions: tuple[str, ...]  # "N Valve", "L T#2s Pump", "S Fill | Full", in source order
 
 
 @dataclass(frozen=True, slots=True)
@@ -60,10 +60,13 @@ def shorten(text: str, limit: int = MAX_LABEL) -> str:
 
 
 def _assoc_text(a: n.ActionAssoc) -> str:
+    """The action block's fields in one line: qualifier (and time), action name, and the
+    indicator variables after a bar, as the block's third field (``N Fill | Full``)."""
     parts = [a.qualifier or "N"]
     if a.duration is not None:
         parts.append(expr(a.duration))
-    return " ".join(parts + [a.action])
+    text = " ".join(parts + [a.action])
+    return text + " | " + ", ".join(a.indicators) if a.indicators else text
 
 
 def _condition_text(t: n.Transition) -> str:

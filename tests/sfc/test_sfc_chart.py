@@ -30,6 +30,13 @@ def test_graph_when_parsed_then_steps_transitions_and_texts_are_taken_from_sourc
     assert g.transitions[3].label == "[1] NOT a"
 
 
+def test_graph_when_association_has_indicator_then_it_is_the_blocks_third_field() -> None:
+    unit = parse("PROGRAM P\nVAR full, f : BOOL; END_VAR\n"
+                 "INITIAL_STEP A: f(S, , full); f(L, T#2s, full); f(N); END_STEP\nEND_PROGRAM\n").unit
+    name, sfc = charts_in(unit)["P"]
+    assert graph_of(name, sfc).step("A").actions == ("S f | full", "L T#2s f | full", "N f")
+
+
 def test_graph_when_transition_names_undeclared_step_then_it_is_listed() -> None:
     unit = parse("PROGRAM P\nINITIAL_STEP A: END_STEP\n"
                  "TRANSITION FROM A TO Ghost := TRUE; END_TRANSITION\nEND_PROGRAM\n").unit

@@ -53,9 +53,10 @@ class ChartRuntime:
     """The state of one chart instance.
 
     Readable from Python (``plc.sfc("Main")`` returns this object) and from generated code:
-    ``active_steps``, :meth:`x` / :meth:`t` by step index (``step.X`` / ``step.T``), :meth:`is_active`
-    and :meth:`elapsed` by name, :meth:`action_q`, ``fired`` (transitions cleared in the last
-    scan) and ``scans``.
+    ``active_steps``, :meth:`x` / :meth:`t` by step index (``step.X`` / ``step.T``), :meth:`q` /
+    :meth:`a` by action index (``action.Q`` / ``action.A``), :meth:`is_active` and :meth:`elapsed`
+    by step name, :meth:`action_q` / :meth:`action_a` by action name, ``indicators``, ``fired``
+    (transitions cleared in the last scan) and ``scans``.
     """
 
     def __init__(self, chart: ChartDef | ResolvedChart) -> None:
@@ -130,9 +131,34 @@ class ChartRuntime:
     def elapsed(self, step: str) -> int:
         return self.t(self.index(step))
 
+    def action_index(self, action: str) -> int:
+        return self.chart.action_index[action.upper()]
+
+    def q(self, action: int) -> bool:
+        """``action.Q`` of the action with this index (position in ``ChartDef.actions``): its
+        action control output after the last scan (the action is active)."""
+        return self._actions[action].q
+
+    def a(self, action: int) -> bool:
+        """``action.A`` of the action with this index: Q, or the scan in which Q fell (the
+        standard's final scan, in which its body is called once more if ``final_scan``)."""
+        return self._actions[action].a
+
     def action_q(self, action: str) -> bool:
-        """The action control output Q of the last scan."""
-        return self._actions[self.chart.action_index[action.upper()]].q
+        """``action.Q`` by name (case-insensitive) after the last scan."""
+        return self._actions[self.action_index(action)].q
+
+    def action_a(self, action: str) -> bool:
+        """``action.A`` by name (case-insensitive) after the last scan."""
+        return self._actions[self.action_index(action)].a
+
+    @property
+    def indicators(self) -> tuple[tuple[str, str, str], ...]:
+        """``(step, action, indicator variable)`` for every indicator of every association, in
+        association order (names as given in the ChartDef). The action writes the variable;
+        the engine only lists it."""
+        return tuple((a.step, a.action, ind) for a in self.definition.associations
+                     for ind in a.indicators)
 
     # ------------------------------------------------------------------ control
     def reset(self) -> None:
@@ -253,6 +279,7 @@ class ChartRuntime:
             live |= p0[s]
         stored, lit = self._stored, self._lit
         active, t = self.active, self.t
+        final = self.definition.final_scan
         if not isinstance(activated, (set, frozenset)):
             activated = frozenset(activated)
         if not isinstance(deactivated, (set, frozenset)):
@@ -261,7 +288,7 @@ class ChartRuntime:
             if i in live:
                 q = evaluate(state, assocs, active, activated, deactivated, t, now)
                 self._track(i, state, stored, lit)
-                if body is not None and q:
+                if body is not None and (q or final and state.a):
                     body()
             else:
                 q = False

@@ -64,18 +64,30 @@ class ActionDef:
 
 @dataclass(frozen=True, slots=True)
 class Association:
-    """``step: action(qualifier[, duration])``; qualifier None in the source means N."""
+    """``step: action(qualifier[, duration][, indicator])``; qualifier None in the source means N.
+
+    ``indicators`` names the association's indicator variables (IEC 61131-3 action block, third
+    field): BOOLs that the *action* sets to signal completion, a time-out or an error. They are
+    annotations: the engine never writes or reads them, and evolution does not depend on them;
+    it keeps the names so that tools can list them (:attr:`ChartRuntime.indicators`).
+    """
 
     step: str
     action: str
     qualifier: str = "N"
     duration: Duration | None = None
+    indicators: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
 class ChartDef:
     """A whole chart. ``init_flag``/``reset_flag`` read the POU's ``SFCInit``/``SFCReset`` BOOLs
-    (the CODESYS convention, see docs/sfc.md) at the start of every scan, when present."""
+    (the CODESYS convention, see docs/sfc.md) at the start of every scan, when present.
+
+    ``final_scan``: call an action's body once more, with its Q FALSE (and A TRUE), in the scan
+    in which Q falls, as IEC 61131-3 3rd ed. and CODESYS do. Off by default: matiec makes no
+    final call, and neither does stvm unless asked.
+    """
 
     name: str
     steps: tuple[StepDef, ...]
@@ -84,6 +96,7 @@ class ChartDef:
     associations: tuple[Association, ...] = ()
     init_flag: Callable[[], bool] | None = None
     reset_flag: Callable[[], bool] | None = None
+    final_scan: bool = False
 
     def resolve(self) -> ResolvedChart:
         """Check the structure and map every name to its index."""
@@ -106,6 +119,7 @@ class ResolvedAssociation:
     action: int
     qualifier: str
     duration: Duration | None
+    indicators: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -175,7 +189,7 @@ def _resolve(chart: ChartDef) -> ResolvedChart:
             raise ChartError(f"{where}: qualifier {a.qualifier} {need} time argument")
         associations.append(ResolvedAssociation(
             _lookup(steps, a.step, "step", where), _lookup(actions, a.action, "action", where),
-            a.qualifier, a.duration))
+            a.qualifier, a.duration, tuple(a.indicators)))
     resolved = tuple(transitions)
     return ResolvedChart(chart, steps, actions, initial[0], resolved,
                          evaluation_order(resolved), tuple(associations))
