@@ -26,6 +26,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rtu-line", default="19200,8E1", metavar="BAUD,8P S",
                    help="RTU line settings (default 19200,8E1 as the seed; a pty needs 8N1)")
     p.add_argument("--rtu-unit", type=int, default=1, help="RTU slave address (default 1)")
+    p.add_argument("--rtu-check-gap", action="store_true",
+                   help="RTU: drop a frame with a silence over 1.5 characters inside it (off by "
+                        "default: USB adapters and event-loop wake-ups fake such gaps)")
+    p.add_argument("--frame-timeout", type=float, default=3.0, metavar="S",
+                   help="TCP: close a connection whose frame stays incomplete this long "
+                        "(default 3 s)")
     p.add_argument("--unit-ids", metavar="IDS",
                    help="answer only these unit ids over TCP, e.g. 1,255 (default: every id)")
     p.add_argument("--write-protect", metavar="FILE",
@@ -55,6 +61,8 @@ def run(args: argparse.Namespace) -> int:
             raise ValueError("unit ids are 0..255")
         if args.speed <= 0:
             raise ValueError("--speed must be positive")
+        if not 0 < args.frame_timeout <= 3600:
+            raise ValueError("--frame-timeout is a number of seconds, 0 < S <= 3600")
         baud_text, _, frame = args.rtu_line.partition(",")
         if not baud_text.isdigit() or len(frame) != 3 or frame[0] != "8" or \
                 frame[1].upper() not in "NEO" or frame[2] not in "12":
@@ -92,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
     target = PlcTarget(plc, hooks)
     host = ScanHost(target, period_s=target.period_s / args.speed)
     rmap = RegisterMap.for_profile(plc.memory.profile, protection)
-    server = ModbusServer(host, rmap, unit_ids=unit_ids)
+    server = ModbusServer(host, rmap, unit_ids=unit_ids, frame_timeout=args.frame_timeout)
     thread = ServerThread(server, host_addr, port)
     try:
         bound = thread.start()
@@ -104,7 +112,8 @@ def run(args: argparse.Namespace) -> int:
 
         from stvm.modbus.rtu import RtuServer
 
-        rtu = RtuServer(host, rmap, unit=args.rtu_unit, baud=int(baud_text))
+        rtu = RtuServer(host, rmap, unit=args.rtu_unit, baud=int(baud_text),
+                        check_gap=args.rtu_check_gap)
 
         async def start_rtu() -> None:
             rtu.start(args.rtu, parity=frame[1], stopbits=int(frame[2]), baud=int(baud_text))

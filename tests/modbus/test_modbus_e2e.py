@@ -96,7 +96,9 @@ def test_hmi_when_no_slave_then_clear_error() -> None:
 def test_serve_when_bad_arguments_then_usage_errors() -> None:
     for extra, msg in ((["--tcp", "nonsense"], "HOST:PORT"), (["--rtu", "/nonexistent/tty"], "RTU on"),
                        (["--rtu-line", "19200,9E1"], "--rtu-line"),
-                       (["--unit-ids", "1,300"], "0..255"), (["--speed", "0"], "--speed")):
+                       (["--unit-ids", "1,300"], "0..255"), (["--speed", "0"], "--speed"),
+                       (["--frame-timeout", "0"], "--frame-timeout"),
+                       (["--frame-timeout", "-1"], "--frame-timeout")):
         done = subprocess.run([sys.executable, "-m", "stvm", "serve", *extra], capture_output=True,
                               text=True, timeout=30, cwd=ROOT)
         assert done.returncode == 2 and msg in done.stderr, done.stderr
@@ -162,3 +164,29 @@ def test_hmi_cli_when_plc_stop_run_restart_then_states(served: int) -> None:
     assert done.returncode == 0 and "PLC warm restart: PLC RUN" in done.stdout
     done = hmi("--cold", "plc-run")
     assert done.returncode == 2 and "--cold goes with plc-restart" in done.stderr
+
+
+def test_serve_when_frame_timeout_option_then_half_frame_closed_after_it(tmp_path: Path) -> None:
+    import socket
+
+    src = tmp_path / "count.st"
+    src.write_text("PROGRAM Main\n VAR n AT %MW10 : INT; END_VAR\n n := n + 1;\nEND_PROGRAM\n")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "stvm", "serve", str(src), "--plant", "none", "--tcp",
+         "127.0.0.1:0", "--frame-timeout", "0.4", "--duration", "30"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        m = re.search(r"Modbus TCP on 127\.0\.0\.1:(\d+)", line)
+        assert m, line
+        with socket.create_connection(("127.0.0.1", int(m.group(1))), timeout=5) as s:
+            s.sendall(bytes((0, 1, 0, 0, 0, 6, 1)))  # an MBAP header without its PDU
+            t0 = time.monotonic()
+            s.settimeout(5)
+            assert s.recv(1) == b""  # closed by the server
+            waited = time.monotonic() - t0
+        assert 0.3 <= waited < 2.5, waited  # 0.4 s, not the default 3 s
+    finally:
+        proc.terminate()
+        proc.wait(10)
