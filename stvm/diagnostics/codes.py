@@ -168,6 +168,9 @@ EXTERNAL_MISMATCH: Final = _code(
     "S4030", "external-mismatch", "A VAR_EXTERNAL has no global of that name and type")
 NOT_A_VALUE: Final = _code(
     "S4031", "not-a-value", "A name that is not a value (POU, type, action) is used as one")
+SFC_INVALID_ASSOCIATION: Final = _code(
+    "S4032", "sfc-invalid-association", "An action association has an unknown qualifier, a time"
+    " where none is allowed or none where one is needed, or an indicator that is not a BOOL")
 
 # --- S5xxx: portability (--strict) -------------------------------------------------------------
 PORT_LOCATED_MIXED: Final = _code(

@@ -1,7 +1,9 @@
 """Binding of a POU's SFC: transitions to steps, action associations to actions.
 
-Reported here: transitions naming unknown steps (S4022) and associations with an action that
-is neither an ``ACTION`` of the chart nor a BOOL variable (S4024). The structural checks
+Reported here: transitions naming unknown steps (S4022), associations with an action that
+is neither an ``ACTION`` of the chart nor a BOOL variable (S4024), and associations with a
+qualifier that is not IEC's, a time that is missing (L, D, SD, DS, SL) or not allowed, or an
+indicator that is not a BOOL variable (S4032); a time must be a TIME (S2004). The structural checks
 (exactly one initial step, reachability) are the rule ``rule_sfc_structure``.
 """
 
@@ -11,7 +13,6 @@ from typing import TYPE_CHECKING
 
 from stvm.diagnostics import codes
 from stvm.semantics import types as t
-from stvm.semantics.constants import NOT_CONSTANT
 from stvm.semantics.model import (
     ActionSymbol,
     PouInfo,
@@ -81,13 +82,35 @@ class SfcMixin:
                             hint=did_you_mean(assoc.action, list(info.actions) + [
                                 v.name for v in pou.variables.values()])
                             or "define it with ACTION ... END_ACTION or declare a BOOL")
-        if assoc.duration is not None:
-            self.use(assoc.duration, sc, t.TIME, "action duration")
-            if self.prog.constant.get(id(assoc.duration), NOT_CONSTANT) is NOT_CONSTANT and \
-                    not isinstance(assoc.duration, (n.Name, n.Member)):
-                pass  # a TIME variable is allowed as the duration
+        self._qualifier(assoc, sc)
         for ind in assoc.indicators:
-            var = pou.variables.get(ind.upper()) or self.tables.top_globals.get(ind.upper())
+            var = sc.lookup(ind)
             if var is None:
                 self.report(codes.UNDECLARED_NAME, assoc.span,
                             f"undeclared indicator variable '{ind}'")
+            elif not isinstance(var, VarSymbol) or t.base_of(self.var_type(var)) != t.BOOL:
+                what = var.type if isinstance(var, VarSymbol) else "not a variable"
+                self.report(codes.SFC_INVALID_ASSOCIATION, assoc.span,
+                            f"indicator '{ind}' of action '{assoc.action}' is {what}:"
+                            " an indicator must be a BOOL variable")
+            else:
+                self.tables.used.add(id(var))
+
+    def _qualifier(self: Resolver, assoc: n.ActionAssoc, sc: Scope) -> None:
+        """The qualifier is one of IEC 61131-3's (table 56); L, D, SD, DS and SL take a TIME,
+        the others none. The parser already refuses most mistakes; this holds for any tree."""
+        q = assoc.qualifier or "N"
+        if q not in n.ACTION_QUALIFIERS:
+            self.report(codes.SFC_INVALID_ASSOCIATION, assoc.span,
+                        f"'{q}' is not an action qualifier",
+                        hint="use one of " + ", ".join(n.ACTION_QUALIFIERS))
+        elif q in n.TIMED_QUALIFIERS and assoc.duration is None:
+            self.report(codes.SFC_INVALID_ASSOCIATION, assoc.span,
+                        f"qualifier {q} needs a time",
+                        hint=f"write {assoc.action}({q}, T#2s)")
+        elif q not in n.TIMED_QUALIFIERS and assoc.duration is not None:
+            self.report(codes.SFC_INVALID_ASSOCIATION, assoc.duration.span,
+                        f"qualifier {q} takes no time",
+                        hint="only L, D, SD, DS and SL are timed")
+        if assoc.duration is not None:
+            self.use(assoc.duration, sc, t.TIME, "action duration")

@@ -1,5 +1,8 @@
 """S4023, S4025: a chart has exactly one initial step, and every step can be reached.
 
+A transition with an unknown source step (S4022) still counts: the steps it leads to are
+taken as reachable, so one misspelt name is reported once.
+
 ## Passes
     INITIAL_STEP Idle: END_STEP  STEP Run: END_STEP
     TRANSITION FROM Idle TO Run := go; END_TRANSITION
@@ -32,11 +35,18 @@ def check(ctx: RuleContext) -> None:
                        f"the chart of {pou.name} has more than one INITIAL_STEP",
                        labels=(Label(initials[0].node.name.span, "first initial step"),))
         succ: dict[int, list] = {}
+        reached = {id(initials[0])}
+        todo = [initials[0]]
         for tr in info.transitions:
             for src in tr.sources:
                 succ.setdefault(id(src), []).extend(tr.targets)
-        reached = {id(initials[0])}
-        todo = [initials[0]]
+            if len(tr.sources) < len(tr.node.from_steps):
+                # a source step is unknown (S4022 said so): what the transition leads to is
+                # not reported again as unreachable
+                for nxt in tr.targets:
+                    if id(nxt) not in reached:
+                        reached.add(id(nxt))
+                        todo.append(nxt)
         while todo:
             s = todo.pop()
             for nxt in succ.get(id(s), ()):
