@@ -63,13 +63,13 @@ def call_with_info(ctx: Ctx, info: m.CallInfo, e: n.Node) -> tuple[str, bool]:
         if not extra:
             return code, True
         tmp = ctx.temp()
-        stores = [store_expr(ctx, tgt, f"{tmp}[{i}]") for i, tgt in extra]
+        stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt)) for i, tgt in extra]
         return f"(({tmp} := {code}), {', '.join(stores)}, {tmp}[0])[-1]", True
     code, outs = _std_function_call(ctx, info, target, e)
     if not outs:
         return code, True
     tmp = ctx.temp()
-    stores = [store_expr(ctx, tgt, f"{tmp}[{i}]") for i, tgt in outs]
+    stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt)) for i, tgt in outs]
     return f"(({tmp} := {code}), {', '.join(stores)}, None)[-1]", True
 
 
@@ -81,7 +81,12 @@ def _user_function_call(ctx: Ctx, info: m.CallInfo, pou: m.PouInfo, e: n.Node
     args: list[str] = []
     for p in user_params(pou):
         arg = bound.get(p.key)
-        args.append(ex.value(ctx, arg) if arg is not None else initial_code(ctx, p))
+        if arg is None:
+            args.append(initial_code(ctx, p))
+        elif isinstance(p.type, t.SubrangeT):  # (strings are cut to length in the callee)
+            args.append(convert_for_store(ctx, ex.value(ctx, arg), p.type, arg))
+        else:
+            args.append(ex.value(ctx, arg))
     code = ctx.em.mark(f"F_{pou.key}({', '.join(args)})", e.span)
     extra: list[tuple[int, n.Expr]] = []
     outs = {k.upper(): v for k, v in info.outputs.items()}
@@ -257,6 +262,13 @@ def store_stmts(ctx: Ctx, target: n.Expr, code: str) -> list[str]:
     raise CodegenError(f"cannot assign to {type(target).__name__}", target.span)
 
 
+def fit_target(ctx: Ctx, code: str, target: n.Expr) -> str:
+    """``code`` made fit for storing into the expression ``target`` (an ``=>`` output or an
+    in-out copied back): truncated to a shorter STRING, checked against a subrange."""
+    ty = ctx.prog.expr_type.get(id(target))
+    return code if ty is None else convert_for_store(ctx, code, ty, target)
+
+
 def convert_for_store(ctx: Ctx, code: str, target_type: t.Type, node: n.Node) -> str:
     """Checks a store needs beyond the value's own type: subrange bounds, string length."""
     if isinstance(target_type, t.SubrangeT):
@@ -287,7 +299,8 @@ def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
         for p in user_params(target):
             arg = bound.get(p.key)
             if arg is not None:
-                lines.append(f"{inst}.{p.key} = {ex.value(ctx, arg)}")
+                code = convert_for_store(ctx, ex.value(ctx, arg), p.type, arg)
+                lines.append(f"{inst}.{p.key} = {code}")
         lines.append(ctx.em.mark(f"{inst}._body()", stmt.span))
         outs = {k.upper(): v for k, v in info.outputs.items()}
         negated = {k.upper() for k in info.negated_outputs}
@@ -296,10 +309,11 @@ def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
                 src = f"{inst}.{v.key}"
                 if v.key in negated:
                     src = f"(not {src})"
-                lines += store_stmts(ctx, outs[v.key], src)
+                lines += store_stmts(ctx, outs[v.key], fit_target(ctx, src, outs[v.key]))
         for v in target.in_outs():
             if v.key in bound and values.is_scalar(v.type):
-                lines += store_stmts(ctx, bound[v.key], f"{inst}.{v.key}")
+                lines += store_stmts(ctx, bound[v.key],
+                                     fit_target(ctx, f"{inst}.{v.key}", bound[v.key]))
         return lines
     # a standard FB
     for pname, arg in info.bound.items():
@@ -310,5 +324,5 @@ def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
         src = f"{inst}.{pname.upper()}"
         if pname.upper() in negated:
             src = f"(not {src})"
-        lines += store_stmts(ctx, tgt, src)
+        lines += store_stmts(ctx, tgt, fit_target(ctx, src, tgt))
     return lines

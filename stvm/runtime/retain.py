@@ -1,7 +1,10 @@
 """RETAIN variables: collected by path, saved atomically, restored after a warm restart.
 
 A variable is retained when it is declared in a ``VAR RETAIN`` block (or ``VAR_GLOBAL RETAIN``);
-an FB instance declared RETAIN keeps its whole state. Values are stored as JSON by path
+an FB instance declared RETAIN keeps all its variables, standard FBs (counters, timers) their
+inputs and outputs. Internal state that belongs to the scan clock or to the previous scan
+restarts: a timer's running interval (the clock restarts at 0), edge memories (R_TRIG,
+a counter's CU edge, R_EDGE inputs) and the steps of a chart inside the instance. Values are stored as JSON by path
 (``"MAIN.COUNTER"``), arrays as lists and structs as objects, with REAL written exactly (a
 float32 is exactly representable in JSON's double). ``save`` writes a temporary file in the same
 directory, flushes and fsyncs it, then ``os.replace``\\ s it over the target, so a crash leaves
@@ -19,11 +22,26 @@ from typing import Any
 FORMAT = "stvm-retain/1"
 
 
+def _slots(cls: type) -> list[str] | None:
+    """Every slot of ``cls`` and its bases (standard FBs declare theirs in a base class)."""
+    names: list[str] = []
+    found = False
+    for klass in reversed(cls.__mro__):
+        slots = klass.__dict__.get("__slots__")
+        if slots is None:
+            continue
+        found = True
+        for k in (slots,) if isinstance(slots, str) else slots:
+            if k not in names:
+                names.append(k)
+    return names if found else None
+
+
 def _plain(value: Any) -> Any:
     if isinstance(value, list):
         return [_plain(v) for v in value]
-    slots = getattr(type(value), "__slots__", None)
-    if slots is not None and not isinstance(value, (int, float, str, bool)):
+    slots = None if isinstance(value, (int, float, str, bool)) else _slots(type(value))
+    if slots is not None:
         return {k: _plain(getattr(value, k)) for k in slots if not k.startswith("_")}
     if hasattr(value, "__dict__"):
         return {k: _plain(v) for k, v in vars(value).items() if not k.startswith("_")}
