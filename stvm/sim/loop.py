@@ -42,11 +42,10 @@ HMI = {
     "plc_deg": ("%MF202", "%MF302", "%MF402"), "sp_deg": ("%MF200", "%MF306", "%MF407"),
 }
 
-#: The cycle's default points, the initial values st_src/config.st declares for %MF140..156.
-#: The sim writes them itself because the engine does not yet apply initial values of located
-#: variables (they start at 0); they are written the way the HMI would.
-DEFAULT_POINTS: dict[str, Point] = {
-    "pick": (42.0, -9.0, 12.0), "place": (22.0, 30.0, 15.0), "rest": (40.0, 5.0, 12.0)}
+#: The HMI point fields and the names of the globals st_src/config.st declares at them.
+POINT_GLOBALS: dict[str, tuple[str, str, str]] = {
+    "pick": ("PICK_X", "PICK_Y", "PICK_Z"), "place": ("PLACE_X", "PLACE_Y", "PLACE_Z"),
+    "rest": ("REST_X", "REST_Y", "REST_Z")}
 
 PHASE_NAMES = {0: "idle", 1: "check", 2: "to pick", 3: "close gripper", 4: "to place",
                5: "open gripper", 6: "to rest", 7: "done", 8: "single move"}
@@ -151,11 +150,30 @@ def _columns(binding: IoBinding) -> list[str]:
     return cols
 
 
-def write_points(memory: Any, pick: Point | None = None, place: Point | None = None,
-                 rest: Point | None = None) -> None:
-    """Write the cycle's points into the HMI fields, the defaults for those not given."""
+def declared_points(project: Any) -> dict[str, Point]:
+    """The pick, place and rest points as the sources declare them (the ``:=`` initial values
+    of PICK_X .. REST_Z in st_src/config.st, 0 where none is declared): the single source of
+    the cycle's defaults."""
+    globals_ = project.program.globals
+    out: dict[str, Point] = {}
+    for key, names in POINT_GLOBALS.items():
+        vals = []
+        for name in names:
+            sym = globals_.get(name)
+            init = getattr(sym, "initial", None)
+            vals.append(float(init) if isinstance(init, (int, float)) else 0.0)
+        out[key] = (vals[0], vals[1], vals[2])
+    return out
+
+
+def write_points(memory: Any, defaults: dict[str, Point], pick: Point | None = None,
+                 place: Point | None = None, rest: Point | None = None) -> None:
+    """Write the cycle's points into the HMI fields, ``defaults`` for those not given.
+
+    Workaround: the engine does not yet apply the initial values of located variables (the
+    fields start at 0), so the declared values are written as the HMI would write them. """
     for key, p in (("pick", pick), ("place", place), ("rest", rest)):
-        _write_point(memory, HMI[key], DEFAULT_POINTS[key] if p is None else p)
+        _write_point(memory, HMI[key], defaults[key] if p is None else p)
 
 
 def _write_point(memory: Any, addrs: Sequence[str], p: Point) -> None:
@@ -187,7 +205,7 @@ def run(setup: SimSetup, project: Any = None,
     # the first scan activates the initial steps only (no transition is tested), and the
     # controller clears HMI requests at the end of every scan: issue commands after it
     loop.step()
-    write_points(mem, setup.pick, setup.place, setup.rest)
+    write_points(mem, declared_points(project), setup.pick, setup.place, setup.rest)
     if setup.command == "move":
         if setup.target is None:
             raise ValueError("command 'move' needs a target")

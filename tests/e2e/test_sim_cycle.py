@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from plant import kinematics
 from plant.manipulator import make_plant
 from stvm.sim import ClosedLoop, IoBinding, SimSetup, run, summarize
-from stvm.sim.loop import HMI, default_sources, load_controller, write_points
+from stvm.sim.loop import HMI, declared_points, default_sources, load_controller, write_points
 from stvm.sim.reference import IK_OK, base_m_to_hmi, ik_reference
 
 MOVE_STEPS = (5, 6, 12, 13, 19, 20)
@@ -76,7 +76,7 @@ def test_stop_when_joint_moving_then_next_scan_closes_every_valve_and_returns_to
     loop = _loop(project)
     mem = loop.memory
     loop.step()
-    write_points(mem)
+    write_points(mem, declared_points(project))
     mem[HMI["start"]] = True
     for _ in range(400):
         loop.step()
