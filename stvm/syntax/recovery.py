@@ -23,7 +23,7 @@ from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from lark.lexer import PatternStr
 
-from stvm.diagnostics import Diagnostic
+from stvm.diagnostics import Diagnostic, Label
 from stvm.diagnostics.codes import (
     SYNTAX_EQUALS_FOR_ASSIGN,
     SYNTAX_MISSING_SEMICOLON,
@@ -59,6 +59,21 @@ _REGEX_WORDS = {
 _STATEMENT_STARTS = {"IF", "CASE", "FOR", "WHILE", "REPEAT", "EXIT", "RETURN"}
 _EXPRESSION_STARTS = {"INT", "REAL", "STRING_LIT", "DURATION", "NOT", "LPAR"}
 _OPERATORS = {"PLUS", "STAR", "SLASH", "MOD", "OR", "XOR", "AND", "EQ", "LT"}
+_STRUCTURAL = {"IF", "THEN", "ELSIF", "ELSE", "CASE", "FOR", "WHILE",
+               "REPEAT", "UNTIL", "EXIT", "CONTINUE", "RETURN", "PROGRAM", "FUNCTION",
+               "FUNCTION_BLOCK", "TYPE", "CONFIGURATION", "RESOURCE", "VAR", "VAR_INPUT",
+               "VAR_OUTPUT", "VAR_IN_OUT", "VAR_EXTERNAL", "VAR_GLOBAL", "VAR_TEMP", "STEP",
+               "INITIAL_STEP", "TRANSITION", "ACTION"}
+_OPENERS = {
+    "END_IF": ("IF",), "END_CASE": ("CASE",), "END_FOR": ("FOR",), "END_WHILE": ("WHILE",),
+    "END_REPEAT": ("REPEAT",), "END_STRUCT": ("STRUCT",), "END_TYPE": ("TYPE",),
+    "END_VAR": ("VAR", "VAR_INPUT", "VAR_OUTPUT", "VAR_IN_OUT", "VAR_EXTERNAL", "VAR_GLOBAL",
+                "VAR_TEMP"),
+    "END_STEP": ("STEP", "INITIAL_STEP"), "END_TRANSITION": ("TRANSITION",),
+    "END_ACTION": ("ACTION",), "END_RESOURCE": ("RESOURCE",),
+    "END_CONFIGURATION": ("CONFIGURATION",), "END_FUNCTION_BLOCK": ("FUNCTION_BLOCK",),
+    "END_FUNCTION": ("FUNCTION",), "END_PROGRAM": ("PROGRAM",),
+}
 _SFC_STARTS = {"STEP", "INITIAL_STEP", "TRANSITION", "ACTION"}
 _VAR_KINDS = {"VAR", "VAR_INPUT", "VAR_OUTPUT", "VAR_IN_OUT", "VAR_EXTERNAL", "VAR_GLOBAL",
               "VAR_TEMP"}
@@ -237,8 +252,16 @@ class Recovery:
             hint = None
             if tok.type == "ASSIGN" and "EQ" in accepted:
                 hint = "to compare, write '='; ':=' assigns"
-            elif tok.type in self.keywords.values() and "IDENT" in accepted:
+            elif tok.type in self.keywords.values() and "IDENT" in accepted \
+                    and tok.type not in _STRUCTURAL and not tok.type.startswith("END_"):
                 hint = f"{tok.type} is a reserved word and cannot be used as a name"
+            closing = self._closing_sequence(states, stack, tok)
+            if closing:
+                self._report_unclosed(state.value_stack, [t for t in closing if t != "SEMI"], tok)
+                for term in closing:
+                    ip.feed_token(Token.new_borrow_pos(term, self.display.get(term, term), tok))
+                ip.feed_token(tok)
+                return True
             where = self._span(start, tok.end_pos)
             if prev is not None and self._line_col(prev[1])[0] < tok.line:
                 # the token that does not fit starts a new line: what is missing belongs at
@@ -282,6 +305,49 @@ class Recovery:
             ip.feed_token(tok)
             return True
         return False
+
+    def _report_unclosed(self, values: list, ends: list[str], tok: Token) -> None:
+        """``END_IF is missing before END_PROGRAM``, with each unclosed opener as a label."""
+        labels = []
+        remaining = list(reversed(values))
+        for end in ends:
+            openers = _OPENERS.get(end, ())
+            index = next((i for i, v in enumerate(remaining)
+                          if isinstance(v, Token) and v.type in openers), None)
+            if index is None:
+                continue
+            opener = remaining[index]
+            remaining = remaining[index + 1:]
+            labels.append(Label(self._span(opener.start_pos, opener.end_pos),
+                                f"this {opener.type} (line {opener.line}) is not closed"))
+        names = " and ".join(ends)
+        verb = "is" if len(ends) == 1 else "are"
+        self.diagnostics.append(Diagnostic(
+            SYNTAX_UNEXPECTED_TOKEN, self._span(tok.start_pos, tok.end_pos),
+            f"{names} {verb} missing before {tok.type}", f"add {names} before {tok.type}",
+            tuple(labels)))
+
+    def _closing_sequence(self, states: dict, stack: list, tok: Token) -> list[str]:
+        """END_* keywords (each with its ';' where one follows) that let ``tok`` be read.
+
+        ``IF a THEN b := 1; END_PROGRAM`` is a forgotten END_IF: after the error is reported,
+        closing the open constructs one by one (only while exactly one END_* fits) lets the
+        enclosing one end normally, instead of one more error per open construct.
+        """
+        if not tok.type.startswith("END_"):
+            return []
+        sequence: list[str] = []
+        for _ in range(8):
+            ends = [t for t in accepted_terminals(states, _after(states, stack, sequence))
+                    if t.startswith("END_")]
+            if len(ends) != 1 or ends[0] == tok.type:
+                return []
+            sequence.append(ends[0])
+            if can_feed(states, stack, [*sequence, "SEMI"]):
+                sequence.append("SEMI")
+            if can_feed(states, stack, [*sequence, tok.type]):
+                return sequence
+        return []
 
     def _pop_to_sync(self, state, states) -> str:  # noqa: ANN001
         stack = state.state_stack
@@ -347,6 +413,22 @@ def can_feed(states: dict, stack: list, terminals: list[str]) -> bool:
                 return term == "$END"
             stack.append(goto[1])
     return True
+
+
+def _after(states: dict, stack: list, terminals: list[str]) -> list:
+    """The state stack after shifting ``terminals`` (which must be feedable)."""
+    stack = list(stack)
+    for term in terminals:
+        while True:
+            action, arg = states[stack[-1]][term]
+            if action.name == "Shift":
+                stack.append(arg)
+                break
+            size = len(arg.expansion)
+            if size:
+                del stack[-size:]
+            stack.append(states[stack[-1]][arg.origin.name][1])
+    return stack
 
 
 def accepted_terminals(states: dict, stack: list) -> set[str]:

@@ -100,3 +100,13 @@ def test_parse_file_when_missing_then_file_not_found_diagnostic(tmp_path):
 def test_parse_when_nul_bytes_then_unexpected_character_with_code_point():
     (msg,) = _messages("PROGRAM P\n\x00\nEND_PROGRAM")
     assert msg == "S0002 2:1 unexpected character U+0000"
+
+
+def test_parse_when_constructs_left_open_then_one_error_naming_each_missing_end():
+    text = ("PROGRAM P\nVAR x : INT; END_VAR\n    IF x > 0 THEN\n        WHILE x > 0 DO\n"
+            "            x := x - 1;\nEND_PROGRAM\n")
+    (d,) = parse(text).diagnostics
+    assert (d.code.code, d.span.line, d.message) == (
+        "S0001", 6, "END_WHILE and END_IF are missing before END_PROGRAM")
+    assert [(lb.span.line, lb.message) for lb in d.labels] == [
+        (4, "this WHILE (line 4) is not closed"), (3, "this IF (line 3) is not closed")]
