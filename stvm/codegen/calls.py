@@ -197,6 +197,9 @@ def store_expr(ctx: Ctx, target: n.Expr, code: str) -> str:
     sym = ctx.symbol(target)
     if isinstance(target, n.Name) and isinstance(sym, m.TransitionSymbol):
         return f"(_tr := {code})"
+    if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol) and sym.key in ctx.held \
+            and ctx.owns(sym):
+        return code  # forced and held (see codegen.held)
     if isinstance(target, n.Name) and isinstance(sym, m.VarSymbol):
         g = ctx.resolve_global(sym)
         if g.location is None:

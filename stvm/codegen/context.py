@@ -72,6 +72,8 @@ class Ctx:
         self.located_ok: set[str] = set()
         #: generate watchdog checks on loop back-edges (only for PLCs started with a watchdog)
         self.loop_guard = False
+        #: own variables whose stores are suppressed (forced and held; ``codegen.held``)
+        self.held: frozenset[str] = frozenset()
 
     # --- side tables --------------------------------------------------------------------------
     def type_of(self, node: object) -> t.Type:
@@ -128,6 +130,8 @@ class Ctx:
         raise CodegenError(f"variable {sym.name} of {sym.owner} is not reachable here")
 
     def write_var(self, sym: m.VarSymbol, value: str) -> list[str]:
+        if sym.key in self.held and self.owns(sym):
+            return [value]  # forced: the value is still evaluated (faults, calls), not stored
         g = self.resolve_global(sym)
         if g.location is not None and sym.key not in self.block.cached:
             return located.write(g.location, g.type, value, self.temp())

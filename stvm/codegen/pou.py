@@ -266,7 +266,7 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
         if e.key not in {u.key for u in used}:
             used.append(e)
     ctx.block.cached = {u.key for u in used}
-    ctx.block.through = _write_through(ctx, body, used)
+    ctx.block.through = _write_through(ctx, body, used) - ctx.held
     prologue_at = len(em._lines)
     em.line("try:")
     em.indent += 1
@@ -276,7 +276,8 @@ def emit_method_block(ctx: Ctx, header: str, body: tuple[n.Node, ...], emit_fn,
     em.indent += 1
     back = [k for k in sorted(ctx.block.assigned) if k not in edge_keys]
     scalars = {u.key for u in used if values.is_scalar(u.type)}
-    back = [k for k in back if k in scalars and k not in ctx.block.through]
+    back = [k for k in back if k in scalars and k not in ctx.block.through
+            and k not in ctx.held]
     by_key = {u.key: u for u in used}
     for k in back:
         loc = by_key[k].location
@@ -338,6 +339,16 @@ def emit_instance_class(ctx: Ctx, pou: m.PouInfo) -> None:
         em.line(f"self._sfc = {sfc_hook.chart_factory(ctx, pou)}(self)")
     em.line("return None")
     em.indent -= 1
+    emit_body_method(ctx, pou)
+    if pou.sfc is not None:
+        sfc_hook.emit_chart_methods(ctx, pou)
+    em.indent -= 1
+
+
+def emit_body_method(ctx: Ctx, pou: m.PouInfo) -> None:
+    """``def _body(self)`` of a FUNCTION_BLOCK or PROGRAM: its statements, then its chart."""
+    em = ctx.em
+    edges = [v for v in pou.variables.values() if v.section not in _INTERNAL and v.edge]
     body: tuple[n.Node, ...] = tuple(pou.node.body)
 
     def emit_body() -> None:
@@ -349,9 +360,6 @@ def emit_instance_class(ctx: Ctx, pou: m.PouInfo) -> None:
 
     emit_method_block(ctx, "_body(self)", body, emit_body, edges, pou.node.span,
                       tail=emit_chart_scan if pou.sfc is not None else None)
-    if pou.sfc is not None:
-        sfc_hook.emit_chart_methods(ctx, pou)
-    em.indent -= 1
 
 
 def function_return(ctx: Ctx, pou: m.PouInfo) -> str:

@@ -151,7 +151,7 @@ def _for(ctx: Ctx, s: n.For) -> None:
     if not isinstance(sym, m.VarSymbol):
         raise CodegenError(f"FOR variable {s.variable.name} is not resolved", s.span)
     var_code = ctx.read_var(sym)
-    direct = var_code.isidentifier()
+    direct = var_code.isidentifier() and sym.key not in ctx.held
     loopvar = var_code if direct else ctx.temp()
     start = ex.value(ctx, s.start)
     end = ex.value(ctx, s.end)

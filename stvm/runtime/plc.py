@@ -18,9 +18,10 @@ cleared to 0/FALSE and published once more so the plant sees every valve off, an
 
 Forcing works as TwidoSuite's animation table: a forced variable or I/O point holds its value
 across scans until released. It is written before the tasks run and again after, so inputs,
-outputs and what the HMI/trace see are the forced value; a program statement that writes a
-forced internal variable is seen by later statements of the same scan (a known difference from a
-PLC that forces in its firmware).
+outputs and what the HMI/trace see are the forced value. An own variable of a PROGRAM or FB
+instance is also held against the program: that instance runs a variant of its code in which
+writes to it are ignored, so every statement reads the forced value (``stvm.codegen.held``; the
+cases it does not cover are listed there). Unforced code never pays for it.
 """
 
 from __future__ import annotations
@@ -87,7 +88,9 @@ class Plc:
         self._forced: dict[str, tuple[access.Accessor, Any]] = {}
         self._accessors: dict[str, access.Accessor] = {}
         self._traces: list[Any] = []
-        self._linemaps = self.generated.linemaps
+        self._linemaps = dict(self.generated.linemaps)
+        self._held: dict[int, Any] = {}  # id -> instance running a held variant
+        self._variants: dict[tuple[type, frozenset[str]], type] = {}
         self._first_scan = True
         self._sys_bits = True  # the first-scan system bits still need writing
         self._warm = False
@@ -192,11 +195,15 @@ class Plc:
         self.accessor(path).set(value)
 
     def force(self, path: str, value: Any) -> None:
-        """Hold ``path`` (a variable or an address) at ``value`` until :meth:`release`."""
+        """Hold ``path`` (a variable or an address) at ``value`` until :meth:`release`.
+
+        An own variable of a PROGRAM or FB instance is held against the program too: the
+        instance runs a variant of its code that ignores its writes to it (``codegen.held``)."""
         acc = self.accessor(path)
         v = access.coerce_value(value, acc.type, path)
         self._forced[path] = (acc, v)
         acc.set(v)
+        self._update_held()
 
     def release(self, path: str | None = None) -> None:
         """Stop forcing ``path`` (every forced item when None)."""
@@ -204,6 +211,51 @@ class Plc:
             self._forced.clear()
         else:
             self._forced.pop(path, None)
+        self._update_held()
+
+    def _update_held(self) -> None:
+        """Switch each instance with forced own variables to the variant class that holds
+        them, and every other instance back to its own class; then re-bind the task plan."""
+        wanted: dict[int, tuple[Any, set[str]]] = {}
+        for acc, _ in self._forced.values():
+            inst = acc.container
+            if acc.address is not None or isinstance(acc.key, int) or inst is None:
+                continue
+            base = getattr(type(inst), "_stvm_base", type(inst))
+            if getattr(base, "_st_name", None) is None or acc.key not in base.__slots__:
+                continue
+            wanted.setdefault(id(inst), (inst, set()))[1].add(acc.key)
+        for key in list(self._held):
+            if key not in wanted:
+                inst = self._held.pop(key)
+                inst.__class__ = inst.__class__._stvm_base
+        for key, (inst, keys) in wanted.items():
+            base = getattr(type(inst), "_stvm_base", type(inst))
+            inst.__class__ = self._variant(base, frozenset(keys))
+            self._held[key] = inst
+        self._plan = [(task, task.interval_ns, tuple(inst._body for _, inst in task.programs))
+                      for task in self._order]
+
+    def _variant(self, base: type, held: frozenset[str]) -> type:
+        cached = self._variants.get((base, held))
+        if cached is not None:
+            return cached
+        from stvm.codegen.held import variant_unit
+
+        prog = self.project.program
+        pou = prog.pous[base._st_name.upper()]
+        bindings = dict(self.generated.bindings)
+        unit = variant_unit(prog, pou, held, bindings, loop_guard=self.generated.loop_guard)
+        for k, v in bindings.items():
+            self.ns.setdefault(k, v)
+        self.ns["_base"] = base
+        exec(unit.code, self.ns)  # noqa: S102 - our own generated code
+        cls = self.ns.pop("_V")
+        del self.ns["_base"]
+        cls._stvm_base = base
+        self._linemaps[unit.filename] = unit.linemap
+        self._variants[(base, held)] = cls
+        return cls
 
     @property
     def forced(self) -> dict[str, Any]:
@@ -430,6 +482,15 @@ class Plc:
         self._build()
         if retained:
             restore(self, retained)
+        self._held.clear()
+        self._variants.clear()
+        forced = [(p, v) for p, (_, v) in self._forced.items()]
+        self._forced.clear()
+        for path, value in forced:  # forcing outlives a restart, on the new instances
+            acc = self.accessor(path)
+            self._forced[path] = (acc, value)
+            acc.set(value)
+        self._update_held()
         self.now_ns = 0
         self._first_scan = True
         self._sys_bits = True
