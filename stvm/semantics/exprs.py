@@ -1,4 +1,6 @@
-"""Typing of expressions: names, literals, operators, members, indexing.
+"""Typing of expressions: the entry points (``expr``, ``value``, ``use``, ``conform``,
+``settle``), scopes and names. Literals, structured access and operators are typed by the
+mixins in :mod:`.literals`, :mod:`.access` and :mod:`.operators`.
 
 Bidirectional in the small: an expression is first typed on its own (:meth:`ExprMixin.expr`);
 untyped literals come back as :class:`~.types.LiteralT` and take their type from the context
@@ -10,7 +12,6 @@ different widths meet at their common type (INT + DINT is DINT; the INT side is 
 
 from __future__ import annotations
 
-import datetime
 from typing import TYPE_CHECKING, Any
 
 from stvm.diagnostics import codes
@@ -20,11 +21,8 @@ from stvm.semantics import types as t
 from stvm.semantics.model import (
     ActionSymbol,
     EnumValueSymbol,
-    FieldSymbol,
     LocatedSymbol,
-    ParamSymbol,
     PouInfo,
-    StepFlagSymbol,
     StepSymbol,
     Symbol,
     TransitionSymbol,
@@ -36,11 +34,6 @@ if TYPE_CHECKING:
     from stvm.semantics.resolve import Resolver
 
 NC = c.NOT_CONSTANT
-_CMP = frozenset({"=", "<>", "<", ">", "<=", ">="})
-_ARITH = frozenset({"+", "-", "*", "/", "MOD", "**"})
-_LOGIC = frozenset({"AND", "OR", "XOR"})
-_EPOCH = datetime.date(1970, 1, 1)
-_DAY_NS = 86_400 * 10**9
 
 
 #: expressions whose type may depend on the context (``expr``'s ``hint``)
@@ -219,86 +212,15 @@ class ExprMixin:
         """A condition must be BOOL (S4026)."""
         self.use(e, sc, t.BOOL, "condition", codes.CONDITION_NOT_BOOL)
 
-    # ------------------------------------------------------------------ literals
-    def _typed_literal(self: Resolver, e: Any, value: Any, family: str) -> t.Type:
-        if e.type_name is None:
-            self.prog.constant[id(e)] = value
-            return t.LiteralT(family, value)
-        typ = self.named_type(e.type_name, e.span)
-        base = t.base_of(typ)
-        if isinstance(typ, t.ErrorT):
-            return typ
-        lit = t.LiteralT(family, value)
-        if not t.literal_fits(lit, base):
-            rng = base.range if isinstance(base, t.Elementary) else None
-            self.report(codes.CONSTANT_OUT_OF_RANGE, e.span,
-                        f"{value} is not a value of {typ}"
-                        + (f" ({rng[0]}..{rng[1]})" if rng else ""))
-            return typ
-        self.prog.constant[id(e)] = c.fit(value, base)
+
+    def _settled(self: Resolver, e: n.Expr, lit: t.LiteralT) -> t.Type:
+        typ = t.default_literal_type(lit)
+        self.settle(e, typ)
         return typ
 
-    def _e_IntLiteral(self: Resolver, e: n.IntLiteral, sc: Scope) -> t.Type:
-        return self._typed_literal(e, e.value, "INT")
-
-    def _e_RealLiteral(self: Resolver, e: n.RealLiteral, sc: Scope) -> t.Type:
-        return self._typed_literal(e, e.value, "REAL")
-
-    def _e_BoolLiteral(self: Resolver, e: n.BoolLiteral, sc: Scope) -> t.Type:
-        self.prog.constant[id(e)] = bool(e.value)
-        return t.BOOL
-
-    def _e_StringLiteral(self: Resolver, e: n.StringLiteral, sc: Scope) -> t.Type:
-        self.prog.constant[id(e)] = e.value
-        return t.StringT(e.wide, max(1, len(e.value)))
-
-    def _e_DurationLiteral(self: Resolver, e: n.DurationLiteral, sc: Scope) -> t.Type:
-        self.prog.constant[id(e)] = e.value
-        return t.LTIME if e.type_name.upper() == "LTIME" else t.TIME
-
-    def _date_ns(self: Resolver, e: Any) -> int | None:
-        try:
-            return (datetime.date(e.year, e.month, e.day) - _EPOCH).days * _DAY_NS
-        except ValueError:
-            self.report(codes.CONSTANT_OUT_OF_RANGE, e.span,
-                        f"{e.year:04}-{e.month:02}-{e.day:02} is not a date")
-            return None
-
-    def _e_DateLiteral(self: Resolver, e: n.DateLiteral, sc: Scope) -> t.Type:
-        v = self._date_ns(e)
-        if v is not None:
-            self.prog.constant[id(e)] = v
-        return t.elementary(e.type_name) or t.DATE
-
-    def _e_TimeOfDayLiteral(self: Resolver, e: n.TimeOfDayLiteral, sc: Scope) -> t.Type:
-        if not 0 <= e.value < _DAY_NS:
-            self.report(codes.CONSTANT_OUT_OF_RANGE, e.span, "a time of day must be < 24:00")
-        self.prog.constant[id(e)] = e.value
-        return t.elementary(e.type_name) or t.TOD
-
-    def _e_DateTimeLiteral(self: Resolver, e: n.DateTimeLiteral, sc: Scope) -> t.Type:
-        v = self._date_ns(e)
-        if v is not None:
-            self.prog.constant[id(e)] = v + e.time_of_day
-        return t.elementary(e.type_name) or t.DT
-
-    def _e_EnumLiteral(self: Resolver, e: n.EnumLiteral, sc: Scope) -> t.Type:
-        typ = self.named_type(e.type_name, e.span)
-        if isinstance(typ, t.ErrorT):
-            return typ
-        if not isinstance(typ, t.EnumT):
-            self.report(codes.TYPE_MISMATCH, e.span, f"'{e.type_name}' is not an enumeration")
-            return t.ERROR
-        value = typ.value_of(e.value)
-        if value is None:
-            from stvm.semantics.resolve import did_you_mean
-            self.report(codes.NO_SUCH_MEMBER, e.span,
-                        f"enumeration {typ.name} has no value '{e.value}'",
-                        hint=did_you_mean(e.value, [m for m, _ in typ.members]))
-            return t.ERROR
-        name = next(m for m, _ in typ.members if m.upper() == e.value.upper())
-        self.prog.symbol[id(e)] = EnumValueSymbol(typ, name, value)
-        self.prog.constant[id(e)] = value
+    def _settle_any(self: Resolver, e: n.Expr, typ: t.Type) -> t.Type:
+        if isinstance(typ, t.LiteralT):
+            return self._settled(e, typ)
         return typ
 
     # ------------------------------------------------------------------ names
@@ -362,348 +284,5 @@ class ExprMixin:
         self.prog.symbol[id(e)] = LocatedSymbol(e, typ, addr)
         return typ
 
-    # ------------------------------------------------------------------ structured access
-    def _e_Member(self: Resolver, e: n.Member, sc: Scope) -> t.Type:
-        from stvm.semantics.resolve import did_you_mean
-        if isinstance(e.base, n.Name):
-            sym = sc.lookup(e.base.name)
-            if isinstance(sym, StepSymbol):
-                self.prog.symbol[id(e.base)] = sym
-                self.prog.expr_type[id(e.base)] = t.BOOL
-                flag = e.member.upper()
-                if flag in ("X", "T"):
-                    self.prog.symbol[id(e)] = StepFlagSymbol(sym, flag)
-                    return t.BOOL if flag == "X" else t.TIME
-                self.report(codes.NO_SUCH_MEMBER, e.span,
-                            f"a step has only .X and .T, not .{e.member}")
-                return t.ERROR
-            key = e.base.name.upper()
-            if sym is None and (key in self.tables.pous or self.std_lookup(key)):
-                pou = self.tables.pous.get(key)
-                if pou is None or pou.kind == "FUNCTION" or self.std_lookup(key):
-                    self.report(codes.FUNCTION_USED_AS_FB, e.span,
-                                f"'{e.base.name}' is a function: it has no members",
-                                hint="call it and use its result")
-                    return t.ERROR
-        base = self.value(e.base, sc)
-        bt = t.base_of(base)
-        if isinstance(bt, t.ErrorT):
-            return bt
-        if isinstance(bt, t.StructT):
-            ft = bt.field(e.member)
-            if ft is None:
-                self.report(codes.NO_SUCH_MEMBER, e.span,
-                            f"structure {bt.name} has no field '{e.member}'",
-                            hint=did_you_mean(e.member, [f for f, _ in bt.fields]))
-                return t.ERROR
-            fname = next(f for f, _ in bt.fields if f.upper() == e.member.upper())
-            self.prog.symbol[id(e)] = FieldSymbol(bt, fname, ft)
-            return ft
-        if isinstance(bt, t.FbT):
-            return self._fb_member(e, bt)
-        if isinstance(bt, t.Elementary) and bt.is_bitstring and e.member.isdigit():
-            return self._bit(e, bt, int(e.member))
-        self.report(codes.NO_SUCH_MEMBER, e.span, f"a value of type {base} has no members")
-        return t.ERROR
-
-    def _fb_member(self: Resolver, e: n.Member, fb: t.FbT) -> t.Type:
-        from stvm.semantics.resolve import did_you_mean
-        pou = self.tables.pous.get(fb.name)
-        if pou is not None:
-            v = pou.variables.get(e.member.upper())
-            public = ("VAR_INPUT", "VAR_OUTPUT", "VAR_IN_OUT")
-            if v is None or v.section not in public:
-                names = [x.name for x in pou.variables.values() if x.section in public]
-                msg = (f"'{e.member}' of {pou.name} is internal: only inputs and outputs are"
-                       " visible from outside" if v is not None else
-                       f"function block {pou.name} has no parameter '{e.member}'")
-                self.report(codes.NO_SUCH_MEMBER, e.span, msg,
-                            hint=did_you_mean(e.member, names))
-                return t.ERROR
-            self.prog.symbol[id(e)] = v
-            return self.var_type(v)
-        std = self.std_lookup(fb.name)
-        if std is None:
-            return t.ERROR
-        p = std.param(e.member)
-        if p is None:
-            self.report(codes.NO_SUCH_MEMBER, e.span,
-                        f"function block {std.name} has no parameter '{e.member}'",
-                        hint=did_you_mean(e.member, [q.name for q in std.params]))
-            return t.ERROR
-        typ = t.elementary(p.type) or t.ERROR
-        self.prog.symbol[id(e)] = ParamSymbol(std, p.name, p.direction, typ)
-        return typ
-
-    def _bit(self: Resolver, e: Any, bt: t.Elementary, bit: int) -> t.Type:
-        if bt.is_bool or bit >= bt.bits:
-            self.report(codes.INVALID_INDEX, e.span,
-                        f"bit {bit} does not exist in a {bt} ({bt.bits} bits)")
-            return t.ERROR
-        return t.BOOL
-
-    def _e_BitAccess(self: Resolver, e: n.BitAccess, sc: Scope) -> t.Type:
-        bt = t.base_of(self.value(e.base, sc))
-        if isinstance(bt, t.ErrorT):
-            return bt
-        if not (isinstance(bt, t.Elementary) and (bt.is_bitstring or bt.is_integer)):
-            self.report(codes.INVALID_OPERAND, e.span, f"bit access needs a bit string, not {bt}")
-            return t.ERROR
-        return self._bit(e, bt, e.bit)
-
-    def _e_Index(self: Resolver, e: n.Index, sc: Scope) -> t.Type:
-        at = t.base_of(self.value(e.base, sc))
-        idx_types = [self.value(i, sc) for i in e.indices]
-        if isinstance(at, t.ErrorT):
-            return at
-        if not isinstance(at, t.ArrayT):
-            self.report(codes.INVALID_INDEX, e.span, f"a value of type {at} cannot be indexed")
-            return t.ERROR
-        if len(e.indices) != len(at.dims):
-            self.report(codes.INVALID_INDEX, e.span,
-                        f"{len(e.indices)} index(es) given for a {len(at.dims)}-dimensional"
-                        " array")
-            return t.ERROR
-        for ix, it, (lo, hi) in zip(e.indices, idx_types, at.dims, strict=True):
-            ib = t.base_of(it)
-            if isinstance(ib, t.ErrorT):
-                continue
-            if not (isinstance(ib, t.Elementary) and ib.is_integer) and not isinstance(
-                    ib, t.EnumT):
-                self.report(codes.INVALID_INDEX, ix.span,
-                            f"an array index must be an integer, not {it}")
-                continue
-            v = self.prog.constant.get(id(ix), NC)
-            if isinstance(v, int) and not lo <= v <= hi:
-                self.report(codes.INVALID_INDEX, ix.span,
-                            f"index {v} is outside the bounds {lo}..{hi}")
-        return at.element
-
-    def _e_Deref(self: Resolver, e: n.Deref, sc: Scope) -> t.Type:
-        bt = self.value(e.base, sc)
-        if isinstance(bt, t.ErrorT):
-            return bt
-        if not isinstance(bt, t.RefT):
-            self.report(codes.INVALID_OPERAND, e.span, f"'^' needs a REF_TO value, not {bt}")
-            return t.ERROR
-        return bt.target
-
     def _e_Call(self: Resolver, e: n.Call, sc: Scope, hint: t.Type | None = None) -> t.Type:
         return self.call_expr(e, sc, hint)
-
-    # ------------------------------------------------------------------ operators
-    def _e_Unary(self: Resolver, e: n.Unary, sc: Scope, hint: t.Type | None = None) -> t.Type:
-        typ = self.expr(e.operand, sc, hint)
-        a = self.prog.constant.get(id(e.operand), NC)
-        if isinstance(typ, t.LiteralT):
-            if e.op == "NOT":  # NOT 16#FF: a bit string of the narrowest width that holds it
-                typ = next((w for w in (t.BYTE, t.WORD, t.DWORD, t.LWORD)
-                            if t.literal_fits(typ, w)), t.default_literal_type(typ))
-                self.settle(e.operand, typ)
-            else:
-                v = c.fold_unary(e.op, a, typ) if a is not NC else NC
-                if v is NC:
-                    return self._settled(e.operand, typ)
-                self.prog.constant[id(e)] = v
-                return t.LiteralT(typ.family, v)
-        bt = t.base_of(typ)
-        if isinstance(bt, t.ErrorT):
-            return bt
-        ok = isinstance(bt, t.Elementary) and (
-            bt.is_bitstring if e.op == "NOT" else (bt.is_numeric or bt.is_duration))
-        if not ok:
-            what = "a BOOL or bit string" if e.op == "NOT" else "a number or duration"
-            self.report(codes.INVALID_OPERAND, e.span,
-                        f"'{e.op}' needs {what}, not {typ}")
-            return t.ERROR
-        if a is not NC:
-            v = c.fold_unary(e.op, a, bt)
-            if v is not NC:
-                self.prog.constant[id(e)] = v
-        return bt
-
-    def _settled(self: Resolver, e: n.Expr, lit: t.LiteralT) -> t.Type:
-        typ = t.default_literal_type(lit)
-        self.settle(e, typ)
-        return typ
-
-    def _e_Binary(self: Resolver, e: n.Binary, sc: Scope, hint: t.Type | None = None
-                  ) -> t.Type:
-        op = e.op
-        if op in ("AND_THEN", "OR_ELSE"):
-            self.use(e.left, sc, t.BOOL, f"operand of {op}", codes.INVALID_OPERAND)
-            self.use(e.right, sc, t.BOOL, f"operand of {op}", codes.INVALID_OPERAND)
-            return self._fold(e, t.BOOL, t.BOOL)
-        # the operands' context: the other operand's type, else (for an operator whose result
-        # has its operands' type) the context of the whole operation
-        outer = hint if op in _ARITH or op in _LOGIC else None
-        if op == "**":
-            outer = None
-        if type(e.left) in HINTED and type(e.right) not in HINTED:
-            rt = self.expr(e.right, sc, outer)
-            lt = self.expr(e.left, sc, hint_of(rt) or outer)
-        else:
-            lt = self.expr(e.left, sc, outer)
-            rt = self.expr(e.right, sc, hint_of(lt) or outer)
-        if isinstance(lt, t.LiteralT) and isinstance(rt, t.LiteralT):
-            return self._binary_literals(e, lt, rt)
-        if isinstance(lt, t.ErrorT) or isinstance(rt, t.ErrorT):
-            for side, st in ((e.left, lt), (e.right, rt)):
-                if isinstance(st, t.LiteralT):
-                    self._settled(side, st)
-            return t.BOOL if op in _CMP else t.ERROR
-        # durations and dates have operators of their own
-        special = self._time_binary(e, lt, rt)
-        if special is not None:
-            return special
-        if isinstance(lt, t.LiteralT):
-            lt = self._literal_operand(e.left, lt, rt, f"left operand of '{op}'")
-        elif isinstance(rt, t.LiteralT):
-            rt = self._literal_operand(e.right, rt, lt, f"right operand of '{op}'")
-        lb, rb = t.base_of(lt), t.base_of(rt)
-        if op == "**":
-            return self._power(e, lb, rb)
-        common = t.common_type(lb, rb)
-        if common is None or isinstance(common, (t.ErrorT,)):
-            return self._operand_error(e, lt, rt)
-        if not self._operator_accepts(op, common):
-            self.report(codes.INVALID_OPERAND, e.span,
-                        f"'{op}' cannot be applied to {common}",
-                        hint=self._operator_hint(op, common))
-            return t.BOOL if op in _CMP else t.ERROR
-        for side, st in ((e.left, lb), (e.right, rb)):
-            if st != common and isinstance(common, t.Elementary):
-                self.prog.coerce[id(side)] = common
-        result = t.BOOL if op in _CMP else common
-        return self._fold(e, common, result)
-
-    def _literal_operand(self: Resolver, e: n.Expr, lit: t.LiteralT, other: t.Type,
-                         what: str) -> t.Type:
-        """An untyped literal meets a typed operand: it takes the operand's type when it fits
-        (``i + 1`` is INT), else its own default, and the two meet at their common type
-        (``i + 70000`` is DINT)."""
-        ob = t.base_of(other)
-        if t.literal_fits(lit, ob) or not isinstance(ob, t.Elementary) or lit.family != "INT":
-            return self.conform(e, lit, ob, what, codes.INVALID_OPERAND)
-        return self._settled(e, lit)
-
-    def _operator_accepts(self, op: str, typ: t.Type) -> bool:
-        if op in _CMP:
-            if op in ("=", "<>"):
-                return isinstance(typ, (t.Elementary, t.StringT, t.EnumT, t.RefT))
-            return isinstance(typ, (t.Elementary, t.StringT, t.EnumT))
-        if not isinstance(typ, t.Elementary):
-            return False
-        if op in _LOGIC:
-            return typ.is_bitstring
-        if op == "MOD":
-            return typ.is_integer or typ.kind == "bits"
-        return typ.is_numeric or typ.kind == "bits"  # bit-string arithmetic: --strict S5004
-
-    def _operator_hint(self, op: str, typ: t.Type) -> str | None:
-        if op in _LOGIC:
-            return "AND, OR, XOR and NOT take BOOL or bit strings; compare numbers with <> 0"
-        if isinstance(typ, t.Elementary) and typ.is_bool:
-            return "use AND/OR/XOR for BOOL"
-        return None
-
-    def _operand_error(self: Resolver, e: n.Binary, lt: t.Type, rt: t.Type) -> t.Type:
-        conv = t.conversion_name(rt, lt) or t.conversion_name(lt, rt)
-        src, dst = (rt, lt) if t.conversion_name(rt, lt) else (lt, rt)
-        self.report(codes.INVALID_OPERAND, e.span,
-                    f"'{e.op}' cannot combine {lt} and {rt}",
-                    hint=f"use {conv}(...) to convert the {src} side to {dst}" if conv else None)
-        return t.BOOL if e.op in _CMP else t.ERROR
-
-    def _power(self: Resolver, e: n.Binary, lb: t.Type, rb: t.Type) -> t.Type:
-        if not (isinstance(lb, t.Elementary) and lb.is_real):
-            self.report(codes.INVALID_OPERAND, e.left.span,
-                        f"the base of '**' must be REAL or LREAL, not {lb}",
-                        hint=t.conversion_name(lb, t.REAL) and
-                        f"use {t.conversion_name(lb, t.REAL)}(...) to convert")
-            return t.ERROR
-        if not (isinstance(rb, t.Elementary) and rb.is_numeric):
-            self.report(codes.INVALID_OPERAND, e.right.span,
-                        f"the exponent of '**' must be a number, not {rb}")
-            return t.ERROR
-        return self._fold(e, lb, lb, mixed=True)
-
-    def _fold(self: Resolver, e: n.Binary, operand: t.Type, result: t.Type,
-              mixed: bool = False) -> t.Type:
-        a = self.prog.constant.get(id(e.left), NC)
-        b = self.prog.constant.get(id(e.right), NC)
-        if a is not NC and b is not NC:
-            if not mixed and isinstance(operand, t.Elementary):
-                a, b = c.fit(a, operand), c.fit(b, operand)
-            v = c.fold_binary(e.op, a, b, operand, result)
-            if v is not NC:
-                self.prog.constant[id(e)] = v
-        return result
-
-    def _binary_literals(self: Resolver, e: n.Binary, lt: t.LiteralT,
-                         rt: t.LiteralT) -> t.Type:
-        op = e.op
-        family = "REAL" if "REAL" in (lt.family, rt.family) else "INT"
-        bad = (op in _LOGIC or op == "MOD") and family == "REAL"
-        if bad:
-            self.report(codes.INVALID_OPERAND, e.span, f"'{op}' cannot be applied to REAL")
-        if op in _CMP or bad or op == "**":
-            typ = t.LREAL if family == "REAL" or op == "**" else t.default_literal_type(
-                t.LiteralT("INT", max(abs(lt.value), abs(rt.value))))
-            self.settle(e.left, typ)
-            self.settle(e.right, typ)
-            if bad:
-                return t.ERROR
-            return self._fold(e, typ, t.BOOL if op in _CMP else typ)
-        lit = t.LiteralT(family, 0)
-        a = self.prog.constant.get(id(e.left), NC)
-        b = self.prog.constant.get(id(e.right), NC)
-        v = NC if a is NC or b is NC else c.fold_binary(op, a, b, lit, lit)
-        if v is NC:  # e.g. 1/0: typed at the default, left to the run time
-            typ = t.default_literal_type(lit)
-            self.settle(e.left, typ)
-            self.settle(e.right, typ)
-            return typ
-        self.prog.constant[id(e)] = v
-        return t.LiteralT(family, v)
-
-    def _time_binary(self: Resolver, e: n.Binary, lt: t.Type, rt: t.Type) -> t.Type | None:
-        """``TIME + TIME``, ``TIME * 2``, ``TOD - TOD`` and the other duration and date forms
-        (IEC 61131-3 table 30, as overloads of the arithmetic operators); None if not such."""
-        lb, rb = t.base_of(lt), t.base_of(rt)
-        timeish = {"dur", "date", "tod", "dt"}
-        lk = lb.kind if isinstance(lb, t.Elementary) else None
-        rk = rb.kind if isinstance(rb, t.Elementary) else None
-        if lk not in timeish and rk not in timeish:
-            return None
-        op = e.op
-        if op in _CMP:
-            if isinstance(lt, t.LiteralT) or isinstance(rt, t.LiteralT) or lk != rk:
-                return self._operand_error(e, self._settle_any(e.left, lt),
-                                           self._settle_any(e.right, rt))
-            common = t.common_type(lb, rb)
-            if common is None:
-                return self._operand_error(e, lt, rt)
-            return self._fold(e, common, t.BOOL)
-        result: t.Type | None = None
-        if op in ("*", "/") and lk == "dur" and (isinstance(rt, t.LiteralT) or (
-                isinstance(rb, t.Elementary) and rb.is_numeric)):
-            self._settle_any(e.right, rt)
-            result = lb
-        elif op == "*" and rk == "dur" and (isinstance(lt, t.LiteralT) or (
-                isinstance(lb, t.Elementary) and lb.is_numeric)):
-            self._settle_any(e.left, lt)
-            result = rb
-        elif op in ("+", "-") and rk == "dur" and lk in ("dur", "tod", "dt"):
-            result = lb if lk != "dur" else t.common_type(lb, rb)
-        elif op == "-" and lk == rk and lk in ("date", "tod", "dt"):
-            result = t.LTIME if "L" == lb.name[0] else t.TIME  # type: ignore[union-attr]
-        if result is None:
-            return self._operand_error(e, self._settle_any(e.left, lt),
-                                       self._settle_any(e.right, rt))
-        return self._fold(e, result, result, mixed=True)
-
-    def _settle_any(self: Resolver, e: n.Expr, typ: t.Type) -> t.Type:
-        if isinstance(typ, t.LiteralT):
-            return self._settled(e, typ)
-        return typ

@@ -22,9 +22,11 @@ from stvm.diagnostics import codes
 from stvm.diagnostics.diagnostic import Diagnostic
 from stvm.semantics import locations
 from stvm.semantics import types as t
+from stvm.semantics.access import AccessMixin
 from stvm.semantics.calls import CallMixin
 from stvm.semantics.constants import NOT_CONSTANT
 from stvm.semantics.exprs import ExprMixin, Scope
+from stvm.semantics.literals import LiteralMixin
 from stvm.semantics.model import (
     AnalysisOptions,
     CheckedProgram,
@@ -32,6 +34,7 @@ from stvm.semantics.model import (
     PouInfo,
     VarSymbol,
 )
+from stvm.semantics.operators import OperatorMixin
 from stvm.semantics.sfc import SfcMixin
 from stvm.semantics.stmts import StmtMixin
 from stvm.semantics.symbols import Tables
@@ -47,8 +50,10 @@ def did_you_mean(name: str, candidates: list[str] | set[str] | Any) -> str | Non
     return f"did you mean '{pool[best[0]]}'?" if best else None
 
 
-class Resolver(ExprMixin, CallMixin, StmtMixin, SfcMixin):
-    """One resolution run; the mixins hold expressions, calls, statements and SFC."""
+class Resolver(ExprMixin, LiteralMixin, AccessMixin, OperatorMixin, CallMixin, StmtMixin,
+               SfcMixin):
+    """One resolution run; the mixins hold expressions (core, literals, structured access,
+    operators), calls, statements and SFC."""
 
     def __init__(self, tables: Tables, units: list[n.CompilationUnit],
                  options: AnalysisOptions, diags: list[Diagnostic]) -> None:
