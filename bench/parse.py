@@ -5,12 +5,14 @@
 The program is generated to look like real controller code: function blocks with several VAR
 sections, IF/CASE/FOR bodies, FB calls with formal arguments, arithmetic on REALs, located
 variables, comments, and an SFC. Figures vary with the machine; nothing here asserts a time.
+Both wall-clock and CPU time are printed: on a shared machine the CPU figures are the stable ones.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -141,14 +143,16 @@ def bench_parse(text: str, repeat: int) -> tuple[float, int]:
     if errors:
         raise SystemExit(f"generated program has errors: {errors[0].message}")
     times = []
+    cpu = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         parse(text, "bench.st")
         times.append(time.perf_counter() - t0)
-    return min(times), text.count("\n")
+        cpu.append(time.process_time() - c0)
+    return min(times), min(cpu), text.count("\n")
 
 
-def bench_cold_check(repeat: int) -> list[float]:
+def bench_cold_check(repeat: int) -> tuple[list[float], list[float]]:
     small = "PROGRAM Hello\nVAR\n    n : INT;\nEND_VAR\n    n := n + 1;\nEND_PROGRAM\n"
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "hello.st")
@@ -156,13 +160,17 @@ def bench_cold_check(repeat: int) -> list[float]:
         cmd = [sys.executable, "-m", "stvm", "check", path]
         subprocess.run(cmd, check=False, capture_output=True)  # make sure the cache exists
         times = []
+        cpu = []
         for _ in range(repeat):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t0 = time.perf_counter()
             proc = subprocess.run(cmd, check=False, capture_output=True)
             times.append(time.perf_counter() - t0)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
             if proc.returncode != 0:
                 raise SystemExit(f"stvm check failed: {proc.stdout.decode()} {proc.stderr.decode()}")
-    return times
+    return times, cpu
 
 
 def main() -> None:
@@ -171,18 +179,21 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
     text = generate(args.lines)
-    best, lines = bench_parse(text, args.repeat)
-    print(f"parse-to-AST: {lines} lines in {best * 1000:.0f} ms (best of {args.repeat}) "
-          f"= {lines / best:,.0f} lines/s")
+    best, cpu, lines = bench_parse(text, args.repeat)
+    print(f"parse-to-AST: {lines} lines in {best * 1000:.0f} ms wall (best of {args.repeat}) "
+          f"= {lines / best:,.0f} lines/s; {cpu * 1000:.0f} ms CPU = {lines / cpu:,.0f} lines/CPU-s")
     t0 = time.perf_counter()
     import stvm.syntax.parser as sp
 
     sp._state.clear()
     sp.get_parser()
     print(f"parser load (from cache when present): {(time.perf_counter() - t0) * 1000:.0f} ms")
-    times = bench_cold_check(args.repeat)
-    print(f"cold 'stvm check hello.st': median {statistics.median(times) * 1000:.0f} ms, "
-          f"min {min(times) * 1000:.0f} ms over {args.repeat} runs")
+    times, cpu_times = bench_cold_check(args.repeat)
+    print(f"cold 'stvm check hello.st': median {statistics.median(times) * 1000:.0f} ms wall, "
+          f"min {min(times) * 1000:.0f} ms; CPU (user+sys) median "
+          f"{statistics.median(cpu_times) * 1000:.0f} ms over {args.repeat} runs")
+    print(f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs: wall figures grow "
+          "with other work on the machine, CPU figures much less)")
 
 
 if __name__ == "__main__":
