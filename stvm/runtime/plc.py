@@ -39,6 +39,7 @@ from stvm.runtime.memory import MemoryImage
 from stvm.runtime.tasks import DEFAULT_CYCLE_NS, Task, run_order, tick_of
 
 RUN, STOP, FAULT = "RUN", "STOP", "FAULT"
+_clock = time.perf_counter_ns  # the wall clock of scan statistics and the watchdog
 
 
 class IoHook(Protocol):
@@ -304,8 +305,9 @@ class Plc:
     # ------------------------------------------------------------------ scanning
     def scan(self, n: int = 1) -> None:
         """Run ``n`` ticks of the virtual clock. Raises PlcFault if the PLC faults."""
+        tick = self._tick
         for _ in range(n):
-            self._tick()
+            tick()
 
     def run_for(self, duration: str | int) -> int:
         """Run for a virtual duration (``"T#5s"`` or ns); returns the number of ticks run."""
@@ -340,7 +342,7 @@ class Plc:
             self._sys_bits = self._first_scan
             self._first_scan = False
         watchdog = self.watchdog_ns
-        started = time.perf_counter_ns()
+        started = _clock()
         if watchdog is not None:
             self._deadline = started + watchdog
         if self.state == RUN:
@@ -355,7 +357,7 @@ class Plc:
                         body()
             except Exception as exc:  # noqa: BLE001 - every failure becomes a PLC fault
                 self._enter_fault(exc)
-        elapsed = time.perf_counter_ns() - started
+        elapsed = _clock() - started
         if self._forced:
             self._apply_forces()
         st = self.stats
