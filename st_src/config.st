@@ -7,8 +7,9 @@
    %M57); docs/controller.md has the table with the Twido spellings and who writes each field.
 
    Program order inside the task is the order of the PROGRAM instances below:
-   Acquire (potentiometers -> angles), Cycle (pick-and-place SFC), Graph (the seed's 22-state
-   SFC), Drive (kinematics, PID, valves), HmiStatus (HMI words). *)
+   Acquire (potentiometers -> angles), Cycle (pick-and-place SFC), GraphGuards (the transition
+   bits), Graph (the seed's 22-state SFC), Drive (kinematics, PID, valves), HmiStatus (HMI
+   words). *)
 CONFIGURATION Manipulator
     VAR_GLOBAL
         (* discrete outputs: relay outputs of the TWDLCDE40DRF base controller *)
@@ -66,11 +67,71 @@ CONFIGURATION Manipulator
         Z_DIS3 AT %MD407 : REAL;
     END_VAR
     VAR_GLOBAL
+        (* transition bits of the state graph at the seed's addresses (its %M0..%M48 and the
+           bits it declared for the arcs it left unused); TRUE in the scan the transition
+           clears. GraphGuards computes them, the Graph chart's transitions read them. *)
+        T0_1 AT %MX0 : BOOL;
+        T1_2 AT %MX1 : BOOL;
+        T2_3 AT %MX2 : BOOL;
+        T3_4 AT %MX3 : BOOL;
+        T4_5 AT %MX4 : BOOL;
+        T4_6 AT %MX5 : BOOL;
+        T1_0 AT %MX6 : BOOL;
+        T2_0 AT %MX7 : BOOL;            (* declared, unused in the seed *)
+        T3_0 AT %MX8 : BOOL;            (* declared, unused in the seed *)
+        T4_0 AT %MX9 : BOOL;            (* declared, unused in the seed *)
+        T5_0 AT %MX10 : BOOL;           (* declared, unused in the seed *)
+        T5_4 AT %MX12 : BOOL;           (* declared, unused in the seed *)
+        T6_4 AT %MX13 : BOOL;           (* declared, unused in the seed *)
+        T5_7 AT %MX14 : BOOL;
+        T6_7 AT %MX15 : BOOL;
+        T7_8 AT %MX16 : BOOL;
+        T8_9 AT %MX17 : BOOL;
+        T9_10 AT %MX18 : BOOL;
+        T10_11 AT %MX19 : BOOL;
+        T11_12 AT %MX20 : BOOL;
+        T11_13 AT %MX21 : BOOL;
+        T12_14 AT %MX22 : BOOL;
+        T13_14 AT %MX23 : BOOL;
+        T7_0 AT %MX24 : BOOL;           (* declared, unused in the seed *)
+        T8_0 AT %MX25 : BOOL;           (* declared, unused in the seed *)
+        T9_0 AT %MX26 : BOOL;           (* declared, unused in the seed *)
+        T10_0 AT %MX27 : BOOL;          (* declared, unused in the seed *)
+        T11_0 AT %MX28 : BOOL;          (* declared, unused in the seed *)
+        T12_0 AT %MX29 : BOOL;          (* declared, unused in the seed *)
+        T13_0 AT %MX30 : BOOL;          (* declared, unused in the seed *)
+        T14_15 AT %MX31 : BOOL;
+        T15_16 AT %MX32 : BOOL;
+        T14_0 AT %MX33 : BOOL;          (* declared, unused in the seed *)
+        T15_0 AT %MX34 : BOOL;          (* declared, unused in the seed *)
+        T16_0 AT %MX35 : BOOL;          (* declared, unused in the seed *)
+        T17_0 AT %MX36 : BOOL;          (* declared, unused in the seed *)
+        T18_0 AT %MX37 : BOOL;          (* declared, unused in the seed *)
+        T19_0 AT %MX38 : BOOL;          (* declared, unused in the seed *)
+        T20_0 AT %MX39 : BOOL;          (* declared, unused in the seed *)
+        T21_0 AT %MX40 : BOOL;
+        T9_8 AT %MX41 : BOOL;
+        T16_15 AT %MX42 : BOOL;
+        T16_17 AT %MX43 : BOOL;
+        T17_18 AT %MX44 : BOOL;
+        T18_19 AT %MX45 : BOOL;
+        T18_20 AT %MX46 : BOOL;
+        T19_21 AT %MX47 : BOOL;
+        T20_21 AT %MX48 : BOOL;
+        T13_11 AT %MX49 : BOOL;         (* declared, unused in the seed *)
+        T12_11 AT %MX50 : BOOL;         (* declared, unused in the seed *)
+        T20_18 AT %MX51 : BOOL;         (* declared, unused in the seed *)
+        T19_18 AT %MX52 : BOOL;         (* declared, unused in the seed *)
+        ANGLE1_REACHED AT %MX100 : BOOL;   (* joint 1 reached its setpoint in this move *)
+        ANGLE2_REACHED AT %MX101 : BOOL;   (* joint 2 reached its setpoint in this move *)
+    END_VAR
+    VAR_GLOBAL
         (* step flags of the state graph, written by its BOOL actions *)
         ST0, ST1, ST2, ST3, ST4, ST5, ST6, ST7, ST8, ST9, ST10 : BOOL;
         ST11, ST12, ST13, ST14, ST15, ST16, ST17, ST18, ST19, ST20, ST21 : BOOL;
         (* pick-and-place step flags, written by its BOOL actions *)
         PH_CHECK, PH_PICK, PH_CLOSE, PH_PLACE, PH_OPEN, PH_REST, PH_DONE, PH_MOVE : BOOL;
+        T6_0 : BOOL;                    (* STATE6 -> STATE0 on STOP: the seed declared no bit *)
         MOVE_REQ : BOOL;                (* the cycle asks the state graph for one move *)
         GRIP_CMD : BOOL;                (* gripper command, set and reset by the cycle *)
         ABORT : BOOL;                   (* STOP or a latched fault, sampled at scan start *)
@@ -86,6 +147,7 @@ CONFIGURATION Manipulator
         TASK Periodic (INTERVAL := T#150ms, PRIORITY := 1);
         PROGRAM AcquireInst WITH Periodic : Acquire;
         PROGRAM CycleInst WITH Periodic : Cycle;
+        PROGRAM GuardsInst WITH Periodic : GraphGuards;
         PROGRAM GraphInst WITH Periodic : Graph;
         PROGRAM DriveInst WITH Periodic : Drive;
         PROGRAM StatusInst WITH Periodic : HmiStatus;
