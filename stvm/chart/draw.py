@@ -13,7 +13,15 @@ from pathlib import Path
 
 from stvm.chart.dot import ACTIVE_FILL
 from stvm.chart.graph import ChartGraph
-from stvm.chart.layout import Box, Layout, layout, step_key, transition_key
+from stvm.chart.layout import (
+    LANE_MARGIN,
+    Box,
+    Layout,
+    label_lines,
+    layout,
+    step_key,
+    transition_key,
+)
 
 X_INCH = 0.075  # one character cell of the 8 pt monospaced font
 Y_INCH = 0.17
@@ -33,7 +41,7 @@ def draw(graph: ChartGraph, path: str | Path, active: Collection[str] = (),
     lay = layout(graph)
     on = {step_key(a) for a in active}
     backs = [e for e in lay.edges if e.back]
-    width = lay.width + 4.0 + 2.0 * len(backs)
+    width = lay.width + 4.0
     height = lay.height + 4.0
     fig = Figure(figsize=(max(width * X_INCH, 2.0), max(height * Y_INCH, 1.5)))
     ax = fig.add_axes((0, 0, 1, 1))
@@ -55,16 +63,21 @@ def draw(graph: ChartGraph, path: str | Path, active: Collection[str] = (),
     for box in lay.boxes.values():
         if box.kind == "step":
             _draw_step(ax, Rectangle, box, graph, on)
+        elif box.kind == "jump":  # IEC jump: the arrow ends at the name of the step it enters
+            ax.text(box.x, box.y, "\u2192 " + lay.jumps[box.key], fontdict=FONT, va="center",
+                    ha="center", style="italic")
     for t in graph.transitions:
         bar = lay.boxes[transition_key(t.index)]
         ax.add_patch(Rectangle((bar.x - bar.w / 2, bar.bottom), bar.w, bar.h, color="black"))
-        ax.text(bar.x + bar.w / 2 + 0.8, bar.y, t.label, fontdict=FONT, va="center", ha="left")
+        ax.text(bar.x + bar.w / 2 + 0.8, bar.y, "\n".join(label_lines(t.label)), fontdict=FONT,
+                va="center", ha="left", linespacing=1.0)
     _draw_edges(lay, graph, line)
-    for lane, e in enumerate(backs):
+    for e in backs:
         src, dst = lay.boxes[e.source], lay.boxes[e.target]
-        x = lay.left + lay.width + 1.0 + 2.0 * lane
-        line([(src.x, src.bottom), (src.x, src.bottom - 0.5), (x, src.bottom - 0.5),
-              (x, dst.top + 0.5), (dst.x, dst.top + 0.5), (dst.x, dst.top)], arrow=True)
+        x = e.lane_x
+        low, high = src.bottom - LANE_MARGIN, dst.top + LANE_MARGIN
+        line([(src.x, src.bottom), (src.x, low), (x, low), (x, high), (dst.x, high),
+              (dst.x, dst.top)], arrow=True)
     kwargs: dict = {"format": fmt}
     if fmt == "svg":
         matplotlib.rcParams["svg.hashsalt"] = "stvm-chart"
@@ -117,7 +130,7 @@ def _draw_edges(lay: Layout, graph: ChartGraph, line) -> None:  # noqa: ANN001
                 knee = b.top + GAP_BEND
                 spans.setdefault(e.target + ":join", [b.x]).append(a.x)
             points += [(a.x, knee), (b.x, knee), (b.x, b.top)]
-        line(points, arrow=lay.boxes[e.target].kind == "step")
+        line(points, arrow=lay.boxes[e.target].kind in ("step", "jump"))
     for key, xs in spans.items():
         bar = lay.boxes[key.rsplit(":", 1)[0]]
         y = bar.bottom - GAP_BEND if key.endswith("fork") else bar.top + GAP_BEND

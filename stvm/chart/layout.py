@@ -5,7 +5,11 @@ Steps and transitions are both nodes; a chart flows top to bottom. The layout is
 draws the default SVG/PNG. Steps are:
 
 1. a depth-first walk from the initial step, in source order, marks the edges that close a
-   loop (``back``); they are routed up the right-hand side of the picture;
+   loop (``back``). When several of them return to the initial step (every STOP arc of a state
+   graph), those become *jumps*: the transition ends in an arrow to a small "-> STEP" marker
+   below it, the IEC 61131-3 / Grafcet convention, instead of a line up the whole chart. The
+   other back edges go up in a lane just right of the ranks they span (shortest spans first,
+   each lane right of the lanes it overlaps), so a local loop stays beside its steps;
 2. every other edge points down: a node's rank is the longest path to it; an edge that spans
    several ranks gets dummy nodes, so its line never crosses a box;
 3. nodes in a rank are ordered by the barycentre of their neighbours (two sweeps each way);
@@ -15,6 +19,7 @@ draws the default SVG/PNG. Steps are:
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass, field
 
 from stvm.chart.graph import ChartGraph
@@ -28,7 +33,7 @@ GAP_Y = 1.6
 @dataclass(slots=True)
 class Box:
     key: str
-    kind: str  # "step", "transition" or "dummy"
+    kind: str  # "step", "transition", "jump" (a jump marker, "-> STEP") or "dummy"
     w: float  # the box itself, centred on x
     h: float
     right: float = 0.0  # extra room taken to the right (actions, condition label)
@@ -51,6 +56,7 @@ class Edge:
     target: str
     back: bool = False
     via: list[str] = field(default_factory=list)  # dummy boxes of a long forward edge
+    lane_x: float = 0.0  # the x of a back edge's vertical line
 
 
 @dataclass(slots=True)
@@ -60,6 +66,8 @@ class Layout:
     width: float = 0.0
     height: float = 0.0
     left: float = 0.0
+    lanes: int = 0  # distinct columns taken by back edges
+    jumps: dict[str, str] = field(default_factory=dict)  # jump box key -> target step name
 
 
 def step_key(name: str) -> str:
@@ -68,6 +76,33 @@ def step_key(name: str) -> str:
 
 def transition_key(index: int) -> str:
     return f"t:{index}"
+
+
+def jump_key(index: int) -> str:
+    return f"j:{index}"
+
+
+def label_lines(label: str) -> list[str]:
+    """A transition label as drawn: one line, or two when longer than ``WRAP`` (broken at a
+    space; a second line that would not fit ends in an ellipsis)."""
+    if len(label) <= WRAP + 4:
+        return [label]
+    lines = textwrap.wrap(label, WRAP, break_long_words=False, break_on_hyphens=False)
+    if len(lines) <= 2:
+        return lines
+    rest = " ".join(lines[1:])
+    return [lines[0], rest if len(rest) <= WRAP + 4 else rest[: WRAP + 3] + "\u2026"]
+
+
+#: A step that is the target of at least this many back edges, and is the initial step, gets
+#: them drawn as jump markers.
+JUMP_MIN = 2
+#: Transition labels longer than this are drawn on two lines (the bar's rank has room for
+#: them between the bends of the edges above and below), which keeps divergences narrow.
+WRAP = 28
+JUMP_H = 1.2
+LANE_MARGIN = 0.5  # how far below a source and above a target a lane turns
+LANE_GAP = 2.0  # between two lanes side by side
 
 
 def layout(graph: ChartGraph) -> Layout:
@@ -82,14 +117,70 @@ def layout(graph: ChartGraph) -> Layout:
     edges: list[Edge] = []
     for t in graph.transitions:
         key = transition_key(t.index)
-        boxes[key] = Box(key, "transition", 5.0, BAR_H, right=len(t.label) + 1.0)
+        width = max(len(line) for line in label_lines(t.label))
+        boxes[key] = Box(key, "transition", 5.0, BAR_H, right=width + 1.0)
         edges += [Edge(step_key(s), key) for s in t.sources]
         edges += [Edge(key, step_key(s)) for s in t.targets]
     order = _mark_back_edges(graph, boxes, edges)
+    jumps = _jumps(graph, boxes, edges, order)
     _rank(order, boxes, edges)
     ranks = _insert_dummies(boxes, edges)
     _order(ranks, boxes, edges)
-    return _coordinates(ranks, boxes, edges)
+    lay = _coordinates(ranks, boxes, edges)
+    lay.jumps = jumps
+    lay.lanes = _lanes(lay)
+    right = max([lay.left + lay.width] + [e.lane_x + LANE_GAP for e in edges if e.back])
+    lay.width = right - lay.left
+    return lay
+
+
+def _jumps(graph: ChartGraph, boxes: dict[str, Box], edges: list[Edge],
+           order: list[str]) -> dict[str, str]:
+    """Turn the back edges into the initial step into jump markers, when there are several.
+    Only a transition with a single target jumps (a simultaneous divergence keeps its bar)."""
+    initial = next((s for s in graph.steps if s.initial), None)
+    if initial is None:
+        return {}
+    target = step_key(initial.name)
+    single = {transition_key(t.index) for t in graph.transitions if len(t.targets) == 1}
+    into = [e for e in edges if e.back and e.target == target and e.source in single]
+    if len(into) < JUMP_MIN:
+        return {}
+    jumps = {}
+    for e in into:
+        key = jump_key(int(e.source[2:]))
+        boxes[key] = Box(key, "jump", len(initial.name) + 3.0, JUMP_H)
+        e.target, e.back = key, False
+        order.append(key)  # after its transition, which is its only predecessor
+        jumps[key] = initial.name
+    return jumps
+
+
+def _lanes(lay: Layout) -> int:
+    """Place every back edge's vertical line: right of every box in the ranks it spans, and
+    ``LANE_GAP`` right of every lane already placed whose span overlaps it, shortest spans
+    first. Returns the number of distinct columns."""
+    boxes = lay.boxes
+    right_of_rank: dict[int, float] = {}
+    for b in boxes.values():
+        right_of_rank[b.rank] = max(right_of_rank.get(b.rank, b.x), b.x + b.w / 2 + b.right)
+    spans = []
+    for e in lay.edges:
+        if e.back:
+            src, dst = boxes[e.source], boxes[e.target]
+            low, high = src.bottom - LANE_MARGIN, dst.top + LANE_MARGIN
+            ranks = range(min(src.rank, dst.rank), max(src.rank, dst.rank) + 1)
+            spans.append((high - low, low, high, max(right_of_rank[r] for r in ranks), e))
+    placed: list[tuple[float, float, float]] = []  # (low, high, x)
+    for _length, low, high, base, e in sorted(spans, key=lambda s: (s[0], s[1])):
+        x = base + 1.0
+        blocking = sorted(px for lo, hi, px in placed if not (high < lo - 0.5 or low > hi + 0.5))
+        for px in blocking:
+            if abs(px - x) < LANE_GAP:
+                x = px + LANE_GAP
+        placed.append((low, high, x))
+        e.lane_x = x
+    return len({round(x, 3) for _lo, _hi, x in placed})
 
 
 def _mark_back_edges(graph: ChartGraph, boxes: dict[str, Box], edges: list[Edge]) -> list[str]:
@@ -183,20 +274,58 @@ def _coordinates(ranks: list[list[str]], boxes: dict[str, Box], edges: list[Edge
         for k in rank:
             boxes[k].y = y - height / 2
         y -= height + GAP_Y
+    ending = {e.source for e in edges if boxes[e.target].kind == "jump"}
     for rank in ranks:
         wanted = []
         for k in rank:
             preds = up.get(k)
             wanted.append(sum(boxes[p].x for p in preds) / len(preds) if preds else None)
-        # left to right at the wanted place or just right of the previous box
-        edge = None
-        for k, want in zip(rank, wanted, strict=True):
-            b = boxes[k]
-            x = want if want is not None else (edge + b.w / 2 if edge is not None else 0.0)
-            if edge is not None:
-                x = max(x, edge + GAP_X + b.w / 2)
-            b.x = x
-            edge = x + b.w / 2 + b.right
+        priority = [_priority(boxes[k], ending) for k in rank]
+        _place_rank([boxes[k] for k in rank], wanted, priority)
     left = min(b.x - b.w / 2 for b in boxes.values())
     right = max(b.x + b.w / 2 + b.right for b in boxes.values())
     return Layout(boxes, edges, width=right - left, height=-y, left=left)
+
+
+def _priority(box: Box, ending: set[str]) -> int:
+    """Who gets its wanted x first: long edges (kept straight), then the chart's boxes, and
+    last the jump markers and the transitions that end in one (they make way, so that a chart
+    full of STOP jumps keeps a straight spine)."""
+    if box.kind == "dummy":
+        return 2
+    if box.kind == "jump" or box.key in ending:
+        return 0
+    return 1
+
+
+def _place_rank(rank: list[Box], wanted: list[float | None], priority: list[int]) -> None:
+    """The priority method: boxes, highest priority first (then left to right), go to their
+    wanted x, or as near as the boxes already placed allow, always leaving room for the boxes
+    between them (so the rank's order is kept and nothing overlaps)."""
+    n = len(rank)
+    extent = [GAP_X + b.w + b.right for b in rank]  # a box and the gap after it
+    placed: list[float | None] = [None] * n
+    for i in sorted(range(n), key=lambda i: (-priority[i], i)):
+        b = rank[i]
+        lo = hi = None
+        for j in range(i - 1, -1, -1):
+            x = placed[j]
+            if x is not None:
+                a = rank[j]
+                lo = x - a.w / 2 + sum(extent[j:i]) + b.w / 2
+                break
+        for j in range(i + 1, n):
+            x = placed[j]
+            if x is not None:
+                c = rank[j]
+                hi = x - c.w / 2 - sum(extent[i:j]) + b.w / 2
+                break
+        want = wanted[i]
+        if want is None:
+            want = lo if lo is not None else hi if hi is not None else 0.0
+        if lo is not None:
+            want = max(want, lo)
+        if hi is not None:
+            want = min(want, hi)
+        placed[i] = want
+        b.x = want
