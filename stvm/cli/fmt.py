@@ -2,7 +2,7 @@
 
 Comments are kept: each goes back before the statement or declaration that followed it, or
 at the end of the line it trailed (see :mod:`stvm.syntax.printer`). A file with syntax errors
-is never rewritten. Exit status: 0 done (or, with ``--check``, already formatted), 1 syntax
+is never rewritten; a Latin-1 file stays Latin-1. Exit status: 0 done (or, with ``--check``, already formatted), 1 syntax
 errors or (``--check``) a file that would change, 2 usage error.
 """
 
@@ -36,7 +36,8 @@ def run(args: argparse.Namespace) -> int:
 
     status = EXIT_OK
     for path in args.paths:
-        text, diags = read_source(path)
+        text, diags_read = read_source(path)
+        diags = diags_read
         for d in diags:
             print(f"{d.span.file}: {d.severity.value}[{d.code.code}]: {d.message}",
                   file=sys.stderr)
@@ -61,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
                 status = EXIT_USER_ERROR
         elif args.write:
             if formatted != text:
-                Path(path).write_text(formatted, encoding="utf-8")
+                Path(path).write_bytes(_encode(formatted, latin1=any(d.code.code == "S0009" for d in diags_read)))
         else:
             sys.stdout.write(formatted)
     return status
@@ -70,3 +71,14 @@ def run(args: argparse.Namespace) -> int:
 def _line_source(text: str):  # noqa: ANN202 - a render.LineSource
     lines = text.split("\n")
     return lambda _file, n: lines[n - 1] if 0 < n <= len(lines) else ""
+
+
+def _encode(text: str, latin1: bool) -> bytes:
+    """A file that was read as Latin-1 (S0009) is written back in Latin-1: PLC editors that
+    wrote it that way must still read it. Text that Latin-1 cannot hold goes out as UTF-8."""
+    if latin1:
+        try:
+            return text.encode("latin-1")
+        except UnicodeEncodeError:
+            pass
+    return text.encode("utf-8")

@@ -118,9 +118,14 @@ def parse(text: str, path: str = "<string>") -> ParseResult:
         span = Span(path, u.line, u.col, u.line, u.col + len(u.opener), u.start,
                     u.start + len(u.opener))
         if u.what == "string":
+            line_start = text.rfind("\n", 0, u.start) + 1
+            earlier = text.rfind(u.opener, line_start, u.start)
+            if earlier >= 0:  # 'it's': the quote meant as text closed the string early
+                hint = f"a quote inside a string is written ${u.opener}, as in 'it$'s'"
+            else:
+                hint = f"close it with {u.opener}; a line break inside a string is written $N"
             diagnostics.append(Diagnostic(
-                SYNTAX_UNTERMINATED_STRING, span, "this string is never closed on its line",
-                f"close it with {u.opener}; a line break inside a string is written $N"))
+                SYNTAX_UNTERMINATED_STRING, span, "this string is never closed on its line", hint))
         else:
             suppress_eof = True
             closer = {"(*": "*)", "/*": "*/", "{": "}"}[u.opener]
@@ -143,7 +148,11 @@ def parse(text: str, path: str = "<string>") -> ParseResult:
                 nxt = len(text) if eol < 0 else eol + 1
                 while nxt < len(text) and stripped.text[nxt].isspace():
                     nxt += 1
-                recovery.quiet_zones.append((u.start, nxt + 1))
+                # from the line's first string on: with 'it's', the text after the early
+                # close is read as code, and its errors are echoes of this one
+                line_start = text.rfind("\n", 0, u.start) + 1
+                first = text.find(u.opener, line_start, u.start)
+                recovery.quiet_zones.append((first if first >= 0 else u.start, nxt + 1))
         unit: nodes.CompilationUnit | None
         try:
             unit = parser.parse(stripped.text, on_error=recovery.on_error)

@@ -276,7 +276,11 @@ class Recovery:
                     ip.feed_token(tok)
                     return True
         level = self._pop_to_sync(state, states)
-        self._set_horizon(start, level)
+        zone_end = next((b for a, b in self.quiet_zones if a <= start < b), None)
+        if zone_end is not None:
+            self.horizon = max(self.horizon, zone_end)  # an unclosed string's echo ends here
+        else:
+            self._set_horizon(start, level)
         if can_feed(states, state.state_stack, [tok.type]):
             ip.feed_token(tok)
         return True

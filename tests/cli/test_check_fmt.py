@@ -132,3 +132,10 @@ def test_stvm_check_process_when_run_then_exit_statuses_are_0_1_2(tmp_path):
 def test_check_when_file_given_twice_then_checked_once(tmp_path, capsys):
     path = _write(tmp_path, "g.st", GOOD)
     assert main(["check", path, str(tmp_path), path]) == 0
+
+
+def test_fmt_write_when_latin1_file_then_rewritten_in_latin1(tmp_path, capsys):
+    path = tmp_path / "l.st"
+    path.write_bytes("PROGRAM P\ns := 'Temp\xe9rature';\nEND_PROGRAM\n".encode("latin-1"))
+    assert main(["fmt", "--write", str(path)]) == 0
+    assert path.read_bytes() == "PROGRAM P\n    s := 'Temp\xe9rature';\nEND_PROGRAM\n".encode("latin-1")

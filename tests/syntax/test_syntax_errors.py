@@ -110,3 +110,8 @@ def test_parse_when_constructs_left_open_then_one_error_naming_each_missing_end(
         "S0001", 6, "END_WHILE and END_IF are missing before END_PROGRAM")
     assert [(lb.span.line, lb.message) for lb in d.labels] == [
         (4, "this WHILE (line 4) is not closed"), (3, "this IF (line 3) is not closed")]
+
+
+def test_parse_when_quote_inside_string_then_hint_shows_the_escape():
+    (d,) = parse("PROGRAM P\n  s := 'it's done';\nEND_PROGRAM").diagnostics
+    assert d.code.code == "S0005" and d.hint == "a quote inside a string is written $', as in 'it$'s'"
