@@ -62,7 +62,8 @@ def run(args: argparse.Namespace) -> int:
                 status = EXIT_USER_ERROR
         elif args.write:
             if formatted != text:
-                Path(path).write_bytes(_encode(formatted, latin1=any(d.code.code == "S0009" for d in diags_read)))
+                latin1 = any(d.code.code == "S0009" for d in diags_read)
+                Path(path).write_bytes(_encode(formatted, latin1))
         else:
             sys.stdout.write(formatted)
     return status
