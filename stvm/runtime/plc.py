@@ -96,6 +96,7 @@ class Plc:
         self._sys_bits = True  # the first-scan system bits still need writing
         self._warm = False
         self._build()
+        self._init_located()
         self.state = RUN
 
     # ------------------------------------------------------------------ construction
@@ -169,6 +170,23 @@ class Plc:
                             self.tasks.append(task)
                             order += 1
                     task.programs.append((pi.name, inst))
+
+    def _init_located(self) -> None:
+        """Cold start: write the declared initial value of every located variable
+        (``x AT %MF130 : REAL := 42.0``) into the memory image. A warm restart keeps the
+        memory as it is. Constants (%K) come from configuration and are left alone."""
+        from stvm.codegen import all_globals
+
+        prog = self.project.program
+        decls = [v for pou in prog.pous.values() for v in pou.variables.values()
+                 if v.section not in ("VAR_EXTERNAL", "VAR_GLOBAL")]
+        decls += list(all_globals(prog).values())
+        for v in decls:
+            a = v.location
+            if a is None or v.initial is None or a.area == "K" or not isinstance(
+                    v.initial, (bool, int, float)):
+                continue
+            access.Accessor(v.key, v.type, address=a, memory=self.memory).set(v.initial)
 
     def _single_trigger(self, ti: Any) -> Any:
         from stvm.codegen import expr as ex
@@ -484,6 +502,8 @@ class Plc:
         self._build()
         if retained:
             restore(self, retained)
+        if not warm:
+            self._init_located()
         self._held.clear()
         self._variants.clear()
         forced = [(p, v) for p, (_, v) in self._forced.items()]

@@ -1,10 +1,9 @@
 """The cycle's default points are the ``:=`` initial values of st_src/config.st, and nothing else.
 
-Two tests are strict xfails for a known engine bug: located variables do not get their declared
-initial values (``PICK_X AT %MD140 : REAL := 42.0`` starts at 0). Until the engine applies
-them, ``stvm sim`` writes the declared values itself (``stvm.sim.loop.write_points``), and
-``stvm hmi start`` against ``stvm serve`` refuses the zero pick point (status 11). When the
-engine is fixed these tests fail as XPASS: remove the marks and the sim's workaround.
+The engine writes located variables' declared initial values at a cold start
+(``PICK_X AT %MD140 : REAL := 42.0`` holds 42.0 before the first scan), so the HMI fields hold
+the declared points and ``stvm hmi start`` against ``stvm serve`` runs the cycle on them.
+(``stvm.sim.loop.write_points`` still writes the same values; it is now redundant.)
 """
 
 from __future__ import annotations
@@ -22,8 +21,6 @@ from stvm.sim.loop import HMI, POINT_GLOBALS, declared_points, default_sources, 
 from stvm.sim.reference import IK_LIMITS_DEG, IK_OK, ik_reference
 
 ROOT = Path(__file__).resolve().parents[2]
-ENGINE_BUG = ("engine: located variables do not get their declared initial values "
-              "(they start at 0)")
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +48,6 @@ def test_defaults_when_solved_then_each_point_reachable_inside_the_limits_with_m
             assert lo + 2.0 <= t <= hi - 2.0, (key, p, ref.theta)
 
 
-@pytest.mark.xfail(strict=True, reason=ENGINE_BUG)
 def test_defaults_when_first_scan_then_hmi_fields_hold_the_declared_values(project):
     plc = project.start()
     plc.scan()
@@ -61,7 +57,6 @@ def test_defaults_when_first_scan_then_hmi_fields_hold_the_declared_values(proje
         assert got == point, (key, got, point)
 
 
-@pytest.mark.xfail(strict=True, reason=ENGINE_BUG)
 def test_serve_when_hmi_start_on_defaults_then_cycle_completes():
     proc = subprocess.Popen(
         [sys.executable, "-m", "stvm", "serve", str(ROOT / "st_src"), "--tcp", "127.0.0.1:0",

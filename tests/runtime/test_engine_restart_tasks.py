@@ -119,3 +119,23 @@ def test_iec_profile_when_generated_code_uses_byte_addresses_then_overlaps_as_co
     assert got == {"rd": 0x12345678, "rb": 0x0A, "rx": True, "rw": 0x3FC0, "ri": -2}
     assert plc.memory["%MW0"] == 0x0A09 and plc.memory["%QX0.2"] is True
     assert plc.memory["%MD4"] == 0x3FC0FFFE  # REAL 1.5 high word, INT -2 in %MW8
+
+
+_LOCATED_INIT = """PROGRAM Main
+VAR x AT %MF130 : REAL := 42.0; n AT %MW5 : INT := -3; b AT %M3 : BOOL := TRUE; END_VAR
+VAR seen : REAL; END_VAR
+seen := x;
+n := n + 1;
+END_PROGRAM
+"""
+
+
+def test_located_initial_values_when_cold_start_then_in_memory_and_warm_restart_keeps_memory():
+    plc = start_st(_LOCATED_INIT)
+    assert (plc.memory["%MF130"], plc.memory["%MW5"], plc.memory["%M3"]) == (42.0, -3, True)
+    plc.scan()
+    assert (plc["Main.seen"], plc.memory["%MW5"]) == (42.0, -2)
+    plc.warm_restart()
+    assert plc.memory["%MW5"] == -2
+    plc.cold_restart()
+    assert plc.memory["%MW5"] == -3
