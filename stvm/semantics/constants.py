@@ -43,15 +43,18 @@ def fit(value: Any, typ: t.Type) -> Any:
     typ = t.base_of(typ)
     if not isinstance(typ, t.Elementary):
         return value
-    if typ.is_real:
+    kind = typ.kind
+    if kind == "real":
         v = float(value)
         return round_real(v) if typ.name == "REAL" else v
-    if typ.is_bool:
+    if kind == "bool":
         return bool(value)
     if isinstance(value, bool):
         return int(value)
-    if isinstance(value, int) and (typ.is_integer or typ.is_bitstring):
-        return wrap(value, typ)
+    rng = typ.range
+    if rng is not None and isinstance(value, int):
+        lo, hi = rng
+        return value if lo <= value <= hi else (value - lo) % (hi - lo + 1) + lo
     return value
 
 

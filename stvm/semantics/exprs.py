@@ -36,6 +36,10 @@ if TYPE_CHECKING:
 NC = c.NOT_CONSTANT
 
 
+_MISSING: Any = object()
+#: node class -> its ``_e_`` method (or None), filled on first use
+_EXPR_METHODS: dict[type, Any] = {}
+
 #: expressions whose type may depend on the context (``expr``'s ``hint``)
 HINTED = frozenset({n.Call, n.Unary, n.Binary})
 
@@ -110,14 +114,17 @@ class ExprMixin:
         ``hint`` is the type the context expects, when it has one: a generic standard call
         whose type variable only literals bind takes it (``i := MAX(1, 2)`` is INT), and
         operators pass it on to their operands. Nothing else looks at it."""
-        method = getattr(self, "_e_" + type(e).__name__, None)
+        cls = type(e)
+        method = _EXPR_METHODS.get(cls, _MISSING)
+        if method is _MISSING:  # once per node class: the ``_e_<Class>`` method, unbound
+            method = _EXPR_METHODS[cls] = getattr(type(self), "_e_" + cls.__name__, None)
         if method is None:
             self.report(codes.NOT_A_VALUE, e.span, "this is not an expression")
             typ: t.Type = t.ERROR
-        elif hint is not None and type(e) in HINTED:
-            typ = method(e, sc, hint)
+        elif hint is not None and cls in HINTED:
+            typ = method(self, e, sc, hint)
         else:
-            typ = method(e, sc)
+            typ = method(self, e, sc)
         self.prog.expr_type[id(e)] = typ
         return typ
 
@@ -138,6 +145,8 @@ class ExprMixin:
                 code: Any = None) -> t.Type:
         """Check that ``actual`` (the type of ``e``) may be used as ``expected``; settle
         literals, record widening in ``coerce``, report S2004 (or ``code``) otherwise."""
+        if actual is expected:  # the common case: nothing to settle, widen or check
+            return expected
         if isinstance(expected, t.ErrorT) or isinstance(actual, t.ErrorT):
             if isinstance(actual, t.LiteralT):
                 self.settle(e, t.default_literal_type(actual))

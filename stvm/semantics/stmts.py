@@ -25,14 +25,23 @@ if TYPE_CHECKING:
     from stvm.semantics.resolve import Resolver
 
 
+_MISSING: Any = object()
+#: node class -> its ``_s_`` method (or None), filled on first use
+_STMT_METHODS: dict[type, Any] = {}
+
+
 class StmtMixin:
     """Statement typing for :class:`~stvm.semantics.resolve.Resolver`."""
 
     def stmts(self: Resolver, body: tuple[n.Stmt, ...], sc: Scope) -> None:
+        methods = _STMT_METHODS
         for s in body:
-            method = getattr(self, "_s_" + type(s).__name__, None)
+            cls = type(s)
+            method = methods.get(cls, _MISSING)
+            if method is _MISSING:  # once per node class: the ``_s_<Class>`` method, unbound
+                method = methods[cls] = getattr(type(self), "_s_" + cls.__name__, None)
             if method is not None:
-                method(s, sc)
+                method(self, s, sc)
 
     def lvalue(self: Resolver, e: n.Expr, sc: Scope) -> t.Type:
         """Type an assignment target; report S4020 when it is not storage."""

@@ -32,6 +32,17 @@ _INFO: dict[str, tuple[int, str]] = {
     "DT": (64, "dt"), "LDT": (64, "dt"),
 }
 
+def _range(bits: int, kind: str) -> tuple[int, int] | None:
+    if kind == "sint":
+        return -(1 << (bits - 1)), (1 << (bits - 1)) - 1
+    if kind in ("uint", "bits", "bool"):
+        return 0, (1 << bits) - 1
+    return None
+
+
+_RANGES: dict[str, tuple[int, int] | None] = {
+    name: _range(bits, kind) for name, (bits, kind) in _INFO.items()}
+
 #: Spellings accepted for elementary type names, folded to the canonical name.
 TYPE_ALIASES: dict[str, str] = {
     "TIME_OF_DAY": "TOD", "DATE_AND_TIME": "DT", "LTIME_OF_DAY": "LTOD",
@@ -90,12 +101,7 @@ class Elementary:
     @property
     def range(self) -> tuple[int, int] | None:
         """The value range of an integer or bit-string type; None for the others."""
-        bits, kind = _INFO[self.name]
-        if kind == "sint":
-            return -(1 << (bits - 1)), (1 << (bits - 1)) - 1
-        if kind in ("uint", "bits", "bool"):
-            return 0, (1 << bits) - 1
-        return None
+        return _RANGES[self.name]
 
     def __str__(self) -> str:
         return self.name
@@ -249,7 +255,9 @@ STRING = StringT(False, 254)
 WSTRING = StringT(True, 254)
 ERROR = ErrorT()
 
-ELEMENTARY: dict[str, Elementary] = {name: Elementary(name) for name in _INFO}
+#: one instance per elementary type (the constants above), so that ``is`` finds most equal types
+ELEMENTARY: dict[str, Elementary] = {
+    name: globals().get(name) or Elementary(name) for name in _INFO}
 
 
 def elementary(name: str) -> Elementary | None:

@@ -33,33 +33,40 @@ class RuleContext:
 
 
 _FIELDS: dict[type, tuple[str, ...]] = {}
+#: field values that are never nodes: skipped without an isinstance test
+_LEAF_TYPES = frozenset({str, int, float, bool, type(None)})
 
 
 def fast_walk(node: n.Node, out: list[n.Node]) -> list[n.Node]:
     """Append ``node`` and every node below it to ``out``, parents before children (the order
-    of ``nodes.walk``), with the field names of each node class looked up once."""
+    of ``nodes.walk``), with the field names of each node class looked up once (in reverse,
+    so children are pushed straight onto the stack)."""
     stack = [node]
     pop = stack.pop
+    push = stack.append
     append = out.append
     fields_of = _FIELDS
+    leaf = _LEAF_TYPES
+    node_cls = n.Node
     while stack:
         cur = pop()
         append(cur)
         cls = type(cur)
         names = fields_of.get(cls)
         if names is None:
-            names = fields_of[cls] = tuple(
-                f.name for f in dataclasses.fields(cur) if f.name != "span")
-        children: list[n.Node] = []
+            names = fields_of[cls] = tuple(reversed(
+                [f.name for f in dataclasses.fields(cur) if f.name != "span"]))
         for name in names:
             value = getattr(cur, name)
-            if isinstance(value, n.Node):
-                children.append(value)
-            elif isinstance(value, tuple):
-                children.extend(v for v in value if isinstance(v, n.Node))
-        if children:
-            children.reverse()
-            stack.extend(children)
+            vt = type(value)
+            if vt in leaf:
+                continue
+            if vt is tuple:
+                for v in reversed(value):
+                    if type(v) not in leaf and isinstance(v, node_cls):
+                        push(v)
+            elif isinstance(value, node_cls):
+                push(value)
     return out
 
 
