@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 import syntax_strategies as gen
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from stvm.syntax import format_source, parse, print_unit
 
@@ -118,3 +119,21 @@ def test_format_source_when_blank_lines_between_statements_then_one_is_kept():
     text = "PROGRAM P\nx := 1;\n\n\n\ny := 2;\nz := 3;\nEND_PROGRAM\n"
     formatted, _ = format_source(text)
     assert formatted == "PROGRAM P\n    x := 1;\n\n    y := 2;\n    z := 3;\nEND_PROGRAM\n"
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(gen.units, st.lists(st.tuples(st.integers(0, 10_000), st.booleans()), max_size=6))
+def test_format_source_when_comments_anywhere_between_lines_then_kept_in_order_and_stable(
+        unit, inserts):
+    lines = print_unit(unit).split("\n")
+    for number, (at, line_comment) in enumerate(inserts):
+        comment = f"// c{number}" if line_comment else f"(* c{number} *)"
+        lines.insert(at % (len(lines) + 1), comment)
+    text = "\n".join(lines)
+    source = parse(text)
+    once, diags = format_source(text)
+    assert once is not None, [d.message for d in diags]
+    again = parse(once)
+    assert again.unit == source.unit
+    assert [c.text for c in again.comments] == [c.text for c in source.comments]
+    assert format_source(once)[0] == once
