@@ -83,3 +83,21 @@ def test_indicators_when_association_names_them_then_listed_and_never_written() 
     ins["go"] = True
     c.scan(0)
     assert written == [True]  # only the action's own variable is written, with its Q
+
+
+def test_action_flags_when_read_by_transition_then_last_scans_values() -> None:
+    ins, out, seen = Inputs(), Outputs(), []
+    box: dict[str, ChartRuntime] = {}
+
+    def act_done() -> bool:
+        c = box["c"]
+        seen.append((c.action_q("Act"), c.action_a("Act")))
+        return c.action_q("Act")
+
+    c = chart("A B C", [tr("A", "B", ins.cond("go")), tr("B", "C", act_done)],
+              [body_action("Act", out)], [assoc("B", "Act")])
+    box["c"] = c
+    ins["go"] = True
+    c.scan(0)  # A -> B; Act becomes active after the transitions were tested
+    c.scan(SCAN)  # B's transition sees scan 1's Q TRUE and clears
+    assert seen == [(True, True)] and c.active_steps == ("C",) and out["Act"] == 1
