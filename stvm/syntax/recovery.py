@@ -140,6 +140,11 @@ class Recovery:
         if j < 0:
             return None
         end = j + 1
+        if text[j] in "'\"":
+            opening = text.rfind(text[j], text.rfind("\n", 0, j) + 1, j)
+            if opening >= 0:
+                shown = text[opening:end]
+                return (shown if len(shown) <= 20 else shown[:8] + "..." + shown[-8:]), end
         if text[j].isalnum() or text[j] in "_#.%":
             while j > 0 and (text[j - 1].isalnum() or text[j - 1] in "_#.%"):
                 j -= 1
@@ -152,6 +157,8 @@ class Recovery:
     def _describe(self, text: str) -> str:
         if text.upper() in self.keywords:
             return text.upper()
+        if text[:1] in "'\"":
+            return text  # a string literal shows its own quotes
         return f"'{text}'"
 
     def _found(self, tok: Token) -> str:
