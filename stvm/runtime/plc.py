@@ -94,7 +94,7 @@ class Plc:
         self._variants: dict[tuple[type, frozenset[str]], type] = {}
         self._first_scan = True
         self._sys_bits = True  # the first-scan system bits still need writing
-        self._warm = False
+        self._restart_kind: str | None = "cold"  # what the next first scan follows
         self._build()
         self._init_located()
         self.state = RUN
@@ -354,11 +354,13 @@ class Plc:
         if self._sys_bits:  # %S0/%S1/%S13: set in the first scan, cleared in the next one
             if len(sbits) > 13:
                 first = self._first_scan
-                sbits[0] = 1 if (first and not self._warm) else 0
-                sbits[1] = 1 if (first and self._warm) else 0
+                restart = self._restart_kind  # "cold" / "warm" / None (STOP -> RUN)
+                sbits[0] = 1 if (first and restart == "cold") else 0
+                sbits[1] = 1 if (first and restart == "warm") else 0
                 sbits[13] = 1 if first else 0
             self._sys_bits = self._first_scan
             self._first_scan = False
+            self._restart_kind = None
         watchdog = self.watchdog_ns
         started = _clock()
         if watchdog is not None:
@@ -479,7 +481,7 @@ class Plc:
         if self.state == STOP:
             self.state = RUN
             self._first_scan = True
-            self._sys_bits = True
+            self._sys_bits = True  # %S13 only (%S0/%S1 only if no scan ran since a restart)
 
     def cold_restart(self) -> None:
         """Everything to its initial value, memory cleared (constants kept), clock to 0."""
@@ -516,7 +518,7 @@ class Plc:
         self.now_ns = 0
         self._first_scan = True
         self._sys_bits = True
-        self._warm = warm
+        self._restart_kind = "warm" if warm else "cold"
         self.stats = ScanStats()
         for tr in self._traces:
             tr._rebind()

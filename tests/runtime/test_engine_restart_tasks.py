@@ -139,3 +139,54 @@ def test_located_initial_values_when_cold_start_then_in_memory_and_warm_restart_
     assert plc.memory["%MW5"] == -2
     plc.cold_restart()
     assert plc.memory["%MW5"] == -3
+
+
+_SYSTEM_BITS = """
+PROGRAM Main
+VAR c0 : INT; c1 : INT; c13 : INT; END_VAR
+IF %S0 THEN c0 := c0 + 1; END_IF;
+IF %S1 THEN c1 := c1 + 1; END_IF;
+IF %S13 THEN c13 := c13 + 1; END_IF;
+END_PROGRAM
+"""
+
+
+def _start_bits(plc):
+    return plc["Main.c0"], plc["Main.c1"], plc["Main.c13"]
+
+
+def test_system_bits_when_cold_start_then_s0_and_s13_in_first_scan_only():
+    plc = start_st(_SYSTEM_BITS)
+    plc.scan(3)
+    assert _start_bits(plc) == (1, 0, 1)
+    assert (plc.memory["%S0"], plc.memory["%S1"], plc.memory["%S13"]) == (False, False, False)
+
+
+def test_system_bits_when_stop_then_run_then_only_s13():
+    plc = start_st(_SYSTEM_BITS)
+    plc.scan(2)
+    plc.stop()
+    plc.run()
+    plc.scan(2)
+    assert _start_bits(plc) == (1, 0, 2)
+
+
+def test_system_bits_when_warm_restart_then_s1_and_s13_and_a_later_run_sets_only_s13():
+    plc = start_st(_SYSTEM_BITS)
+    plc.warm_restart()
+    plc.scan(2)
+    assert _start_bits(plc) == (0, 1, 1)
+    plc.stop()
+    plc.run()
+    plc.scan(2)
+    assert _start_bits(plc) == (0, 1, 2)
+
+
+def test_system_bits_when_cold_restart_then_stop_run_before_any_scan_then_still_cold_start():
+    plc = start_st(_SYSTEM_BITS)
+    plc.scan(1)
+    plc.cold_restart()
+    plc.stop()
+    plc.run()
+    plc.scan(2)
+    assert _start_bits(plc) == (1, 0, 1)
