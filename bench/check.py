@@ -3,7 +3,9 @@ of ``bench/parse.py`` (the same text, so the two figures compare).
 
     .venv/bin/python bench/check.py [--lines 6000] [--repeat 5] [--strict]
 
-Prints parse alone, analysis alone and the two together. Nothing here asserts a time.
+Prints parse alone, analysis alone and the two together, as wall-clock time and as the
+process's CPU time (``time.process_time``: steadier on a loaded machine, where the wall clock
+also counts the time other processes hold the CPU). Nothing here asserts a time.
 """
 
 from __future__ import annotations
@@ -38,20 +40,25 @@ def main() -> None:
     errors = [d for d in analysis.diagnostics if d.is_error]
     if errors:
         raise SystemExit(f"generated program has errors: {errors[0].span}: {errors[0].message}")
-    t_parse, t_check, t_both = [], [], []
+    clocks = {"wall": time.perf_counter, "cpu": time.process_time}
+    times: dict[tuple[str, str], list[float]] = {}
     for _ in range(args.repeat):
-        t0 = time.perf_counter()
+        marks = []
+        for clock in clocks.values():
+            marks.append(clock())
         unit = parse(text, "bench.st").unit
-        t1 = time.perf_counter()
+        mid = [clock() for clock in clocks.values()]
         analyze([unit], options)
-        t2 = time.perf_counter()
-        t_parse.append(t1 - t0)
-        t_check.append(t2 - t1)
-        t_both.append(t2 - t0)
-    for what, times in (("parse", t_parse), ("analyze", t_check), ("parse + analyze", t_both)):
-        best = min(times)
-        print(f"{what:>16}: {lines} lines in {best * 1000:6.0f} ms (best of {args.repeat})"
-              f" = {lines / best:9,.0f} lines/s")
+        end = [clock() for clock in clocks.values()]
+        for i, name in enumerate(clocks):
+            times.setdefault((name, "parse"), []).append(mid[i] - marks[i])
+            times.setdefault((name, "analyze"), []).append(end[i] - mid[i])
+            times.setdefault((name, "parse + analyze"), []).append(end[i] - marks[i])
+    for name in clocks:
+        for what in ("parse", "analyze", "parse + analyze"):
+            best = min(times[(name, what)])
+            print(f"{what:>16}: {lines} lines in {best * 1000:6.0f} ms {name:>4} (best of"
+                  f" {args.repeat}) = {lines / best:9,.0f} lines/s")
     print(f"{'diagnostics':>16}: {len(analysis.diagnostics)} (warnings) with"
           f" strict={args.strict}")
 
