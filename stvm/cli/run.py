@@ -1,8 +1,19 @@
 """``stvm run``: execute ST on the virtual clock and print watched variables per scan.
 
-    stvm run main.st --scans 100 --watch Main.counter --watch %MW10 --every 10
-    stvm run st_src/ --for T#10s --watch Main.state --csv out.csv
+    stvm run main.st --scans 100 --watch Main.counter %MW10 --every 10
+    stvm run main.st --scans 100 --watch Main.counter --watch %MW10   # the same
+    stvm run st_src/ --for T#10s --watch Main.state Main.STATE3.X --csv out.csv
     stvm run main.st --emit-python        # print the generated Python and exit
+
+The ST files and directories come first: every word after --watch up to the next option is a
+variable to watch (a path given after it would be taken for one).
+
+Values are printed as ST literals: BOOL as TRUE/FALSE, REAL with the fewest digits that read
+back to the same binary32 value (0.0, 42.0, 0.1, 1.0E+20), LREAL as Python's repr, TIME as
+T#1s500ms, TOD/DATE/DT as TOD#/D#/DT# literals, enumerations as Type#Member, strings quoted.
+The CSV (--csv) stays machine-friendly: BOOL 1/0, REAL/LREAL as in the table (1.0E+20, NAN and
+INF read back with any float parser), TIME/LTIME/TOD/DATE/DT as integer nanoseconds (the
+time_ns column too), enumerations as their integer, strings as they are.
 
 Exit codes: 0 ran to the end; 1 compile errors or a PLC fault (the fault record is printed to
 stderr); 2 usage or I/O error.
@@ -18,14 +29,20 @@ from typing import Any
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("run", help="run ST programs on the virtual clock",
                               description=__doc__,
+                              usage="%(prog)s PATH... [--scans N | --for TIME] "
+                                    "[--watch VAR [VAR ...]] [--every K] [--csv FILE] "
+                                    "[--profile {twido,iec}] [--cycle TIME] "
+                                    "[--watchdog TIME] [--emit-python]",
                               formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("paths", nargs="+", help="ST files or directories")
+    p.add_argument("paths", nargs="*", metavar="PATH",
+                   help="ST files or directories (before --watch)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--scans", type=int, metavar="N", help="run N scans (default 1)")
     g.add_argument("--for", dest="duration", metavar="TIME",
                    help="run for a virtual duration, e.g. T#10s")
-    p.add_argument("--watch", action="append", default=[], metavar="VAR",
-                   help="variable or address to print (repeatable): Main.x, %%MW10")
+    p.add_argument("--watch", action="extend", nargs="+", default=[], metavar="VAR",
+                   help="variables or addresses to print: --watch Main.x %%MW10 Main.S3.X "
+                        "(one or several per flag; the flag may be repeated)")
     p.add_argument("--every", type=int, default=1, metavar="K", help="print every K scans")
     p.add_argument("--csv", metavar="FILE", help="also write the watched values as CSV")
     p.add_argument("--profile", choices=("twido", "iec"), default="twido")
@@ -36,12 +53,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _fmt(value: Any) -> str:
-    if isinstance(value, bool):
-        return "TRUE" if value else "FALSE"
-    if isinstance(value, float):
-        return f"{value:.7g}"
-    return str(value)
+def formatter(ty: Any) -> Any:
+    """value -> text as an ST literal of type ``ty`` (the watch table's cells)."""
+    from stvm.semantics import types as t
+    from stvm.stdlib.text import format_value
+
+    b = t.base_of(ty)
+    if isinstance(b, t.EnumT):
+        names = {val: name for name, val in b.members}
+        return lambda v: f"{b.name}#{names[v]}" if v in names else str(v)
+    if isinstance(b, t.Elementary):
+        name = b.name
+        return lambda v: format_value(v, name)
+    if isinstance(b, t.StringT):
+        return lambda v: "'" + str(v).replace("$", "$$").replace("'", "$'") + "'"
+    return str
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,6 +80,10 @@ def run(args: argparse.Namespace) -> int:
 
     if args.every < 1 or (args.scans is not None and args.scans < 0):
         print("stvm run: --scans and --every must be positive", file=sys.stderr)
+        return EXIT_USAGE
+    if not args.paths:
+        print("stvm run: no ST file or directory given (they come before --watch: "
+              "stvm run main.st --watch Main.x Main.y)", file=sys.stderr)
         return EXIT_USAGE
     try:
         project = load(args.paths, profile=args.profile)
@@ -74,6 +104,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"stvm run: {exc}", file=sys.stderr)
         return EXIT_USAGE
     out = sys.stdout
+    fmts = [formatter(acc.type) for acc in trace.accessors]
     header = ["scan", "time_ms", *args.watch]
     out.write("\t".join(header) + "\n")
     printed = 0
@@ -81,9 +112,9 @@ def run(args: argparse.Namespace) -> int:
     try:
         for _ in range(ticks):
             plc.scan(1)
-            printed = _flush(out, trace, printed)
+            printed = _flush(out, trace, printed, fmts)
     except PlcFault as exc:
-        printed = _flush(out, trace, printed)
+        printed = _flush(out, trace, printed, fmts)
         f = exc.fault
         where = f"{f.file}:{f.line}:{f.column}" if f.file else f"line {f.line}"
         print(f"stvm run: PLC fault {f.code} in {f.pou} at {where} (scan {f.scan}, "
@@ -99,11 +130,12 @@ def run(args: argparse.Namespace) -> int:
     return status
 
 
-def _flush(out: Any, trace: Any, printed: int) -> int:
+def _flush(out: Any, trace: Any, printed: int, fmts: list[Any]) -> int:
     rows = trace.rows(printed)
     for row in rows:
         scan, t_ns, *vals = row
-        out.write("\t".join([str(scan), f"{t_ns / 1e6:g}", *(_fmt(v) for v in vals)]) + "\n")
+        cells = [f(v) for f, v in zip(fmts, vals, strict=True)]
+        out.write("\t".join([str(scan), f"{t_ns / 1e6:g}", *cells]) + "\n")
     return printed + len(rows)
 
 

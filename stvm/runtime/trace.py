@@ -32,6 +32,18 @@ def _dtype(ty: t.Type) -> str:
     return "object"
 
 
+def _csv_cell(ty: t.Type) -> Any:
+    from stvm.stdlib.text import format_real
+
+    b = values.base(ty)
+    if values.is_bool(b):
+        return lambda v: 1 if v else 0
+    if b in (t.REAL, t.LREAL):
+        single = b == t.REAL
+        return lambda v: format_real(float(v), single)
+    return lambda v: v
+
+
 class Trace:
     """Samples of ``paths`` taken after every ``every``-th scan."""
 
@@ -94,8 +106,17 @@ class Trace:
         return list(zip(self._scans[start:], self._times[start:],
                         *(col[start:] for col in self._data), strict=True))
 
+    @property
+    def accessors(self) -> list[Any]:
+        """One accessor per path (``.type`` is the variable's type)."""
+        return list(self._acc)
+
     def to_csv(self, path: str | os.PathLike[str]) -> None:
+        """``scan,time_ns,<paths>``: BOOL 1/0, REAL with the fewest digits that read back to the
+        same binary32 value, LREAL as repr, durations and dates as integer ns, enums as ints."""
+        cells = [_csv_cell(acc.type) for acc in self._acc]
         with open(path, "w", newline="", encoding="utf-8") as fh:
             w = csv.writer(fh)
             w.writerow(["scan", "time_ns", *self.paths])
-            w.writerows(self.rows())
+            for scan, t_ns, *vals in self.rows():
+                w.writerow([scan, t_ns, *(f(v) for f, v in zip(cells, vals, strict=True))])

@@ -19,7 +19,7 @@ def test_run_when_scans_and_watch_then_prints_one_row_per_scan(tmp_path, capsys)
     lines = capsys.readouterr().out.strip().splitlines()
     assert rc == 0
     assert lines[0].split("\t") == ["scan", "time_ms", "Main.n", "Main.x"]
-    assert lines[-1].split("\t") == ["4", "30", "4", "2"]
+    assert lines[-1].split("\t") == ["4", "30", "4", "2.0"]
     rows = list(csv.reader(out_csv.open()))
     assert rows[-1] == ["4", "30000000", "4", "2.0"]
 
@@ -82,5 +82,59 @@ def test_run_when_watching_step_flags_then_prints_x_and_t_per_scan(tmp_path, cap
     lines = capsys.readouterr().out.strip().splitlines()
     assert rc == 0
     assert [ln.split("\t")[2:] for ln in lines[1:]] == [
-        ["FALSE", "0"], ["TRUE", "0"], ["TRUE", "10000000"], ["FALSE", "20000000"],
-        ["TRUE", "0"], ["TRUE", "10000000"]]
+        ["FALSE", "T#0s"], ["TRUE", "T#0s"], ["TRUE", "T#10ms"], ["FALSE", "T#20ms"],
+        ["TRUE", "T#0s"], ["TRUE", "T#10ms"]]
+
+
+def test_run_when_several_names_after_one_watch_then_all_watched_with_repeated_flags(
+        tmp_path, capsys):
+    src = tmp_path / "ok.st"
+    src.write_text(_OK)
+    rc = main(["run", str(src), "--scans", "2", "--watch", "Main.x", "Main.n", "--every", "1",
+               "--watch", "%MW10"])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert rc == 0
+    assert lines[0].split("\t") == ["scan", "time_ms", "Main.x", "Main.n", "%MW10"]
+    assert lines[-1].split("\t") == ["2", "10", "1.0", "2", "0"]
+
+
+def test_run_when_path_only_after_watch_then_usage_error_says_paths_come_first(
+        tmp_path, capsys):
+    src = tmp_path / "ok.st"
+    src.write_text(_OK)
+    assert main(["run", "--watch", "Main.n", str(src)]) == 2
+    assert "before --watch" in capsys.readouterr().err
+
+
+def test_run_help_when_asked_then_documents_several_watch_names(capsys):
+    main(["run", "--help"])
+    out = capsys.readouterr().out
+    assert "--watch VAR [VAR ...]" in out and "before --watch" in out
+
+
+_TYPED = """TYPE Color : (Red, Green); END_TYPE
+PROGRAM Main
+VAR z : REAL; tenth : REAL := 0.1; whole : REAL := 42.0; big : REAL := 1.0E20;
+    d : LREAL := 0.1; tm : TIME := T#1s500ms; b : BOOL := TRUE; c : Color := Green;
+    s : STRING := 'it$'s'; END_VAR
+z := z * 2.0;
+END_PROGRAM
+"""
+
+
+def test_run_when_typed_values_then_table_has_st_literals_and_csv_machine_numbers(
+        tmp_path, capsys):
+    src = tmp_path / "typed.st"
+    src.write_text(_TYPED)
+    out_csv = tmp_path / "typed.csv"
+    names = ["Main.z", "Main.tenth", "Main.whole", "Main.big", "Main.d", "Main.tm", "Main.b",
+             "Main.c", "Main.s"]
+    rc = main(["run", str(src), "--scans", "1", "--watch", *names, "--csv", str(out_csv)])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert rc == 0
+    assert lines[1].split("\t")[2:] == ["0.0", "0.1", "42.0", "1.0E+20", "0.1", "T#1s500ms",
+                                         "TRUE", "Color#Green", "'it$'s'"]
+    rows = list(csv.reader(out_csv.open()))
+    assert rows[1][2:] == ["0.0", "0.1", "42.0", "1.0E+20", "0.1", "1500000000", "1", "1",
+                           "it's"]
+    assert float(rows[1][3]) == 0.1 and float(rows[1][5]) == 1.0E20
