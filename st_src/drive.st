@@ -44,6 +44,8 @@ PROGRAM Drive
         open1, open2, open3 : BOOL;
         tries1, tries2, tries3 : INT;
         last4, last11, last18 : BOOL;
+        ran1, ran2, ran3 : BOOL;        (* the PID ran enabled in the previous scan *)
+        pids_reset : BOOL;              (* every PID has had its first (disabled) call *)
     END_VAR
 
     (* a new command clears a latched fault *)
@@ -145,13 +147,26 @@ PROGRAM Drive
     DCV_J3_CW := open3 AND ST20;
     MAIN_VALVE := open1 OR open2 OR open3;
 
-    (* the seed's PID settings: Kp 5000, Ti 12000, Td 0, Ts 2; limits per joint *)
-    pid0(ENABLE := open1, DIRECT := ST6, SP := Z1_DIS, PV := Z1_ACT, KP := 5000, TI := 12000,
-         TD := 0, TS := 2, OUT_MIN := 1023, OUT_MAX := 1440);
-    pid1(ENABLE := open2, DIRECT := ST13, SP := Z2_DIS, PV := Z2_ACT, KP := 5000, TI := 12000,
-         TD := 0, TS := 2, OUT_MIN := 1280, OUT_MAX := 2000);
-    pid2(ENABLE := open3, DIRECT := ST20, SP := Z3_DIS, PV := Z3_ACT, KP := 5000, TI := 12000,
-         TD := 0, TS := 2, OUT_MIN := 1230, OUT_MAX := 1640);
+    (* the seed's PID settings: Kp 5000, Ti 12000, Td 0, Ts 2; limits per joint. A PID is
+       called while its joint's valves are open, once more when they close (the disabled call
+       resets it) and in the first scan; a second disabled call in a row would change nothing,
+       so it is skipped *)
+    IF open1 OR ran1 OR NOT pids_reset THEN
+        pid0(ENABLE := open1, DIRECT := ST6, SP := Z1_DIS, PV := Z1_ACT, KP := 5000, TI := 12000,
+             TD := 0, TS := 2, OUT_MIN := 1023, OUT_MAX := 1440);
+    END_IF;
+    IF open2 OR ran2 OR NOT pids_reset THEN
+        pid1(ENABLE := open2, DIRECT := ST13, SP := Z2_DIS, PV := Z2_ACT, KP := 5000, TI := 12000,
+             TD := 0, TS := 2, OUT_MIN := 1280, OUT_MAX := 2000);
+    END_IF;
+    IF open3 OR ran3 OR NOT pids_reset THEN
+        pid2(ENABLE := open3, DIRECT := ST20, SP := Z3_DIS, PV := Z3_ACT, KP := 5000, TI := 12000,
+             TD := 0, TS := 2, OUT_MIN := 1230, OUT_MAX := 1640);
+    END_IF;
+    ran1 := open1;
+    ran2 := open2;
+    ran3 := open3;
+    pids_reset := TRUE;
     PID0_OUT := pid0.OUT;
     PID1_OUT := pid1.OUT;
     PID2_OUT := pid2.OUT;

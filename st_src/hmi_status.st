@@ -4,18 +4,6 @@
    Magelis screen read them (STATE0..15 = %MW0 bits 0..15, STATE16..21 = %MW1 bits 0..5);
    PHASE is the pick-and-place step; START, MOVE_CMD and STOP are requests that the PLC clears
    after the scan that saw them (a request that arrives while a cycle runs is ignored). *)
-FUNCTION FlagBit : WORD
-    VAR_INPUT
-        FLAG : BOOL;
-        BIT : INT;
-    END_VAR
-    IF FLAG THEN
-        FlagBit := SHL(WORD#1, BIT);
-    ELSE
-        FlagBit := WORD#0;
-    END_IF;
-END_FUNCTION
-
 PROGRAM HmiStatus
     VAR_EXTERNAL
         ST0, ST1, ST2, ST3, ST4, ST5, ST6, ST7, ST8, ST9, ST10 : BOOL;
@@ -25,12 +13,36 @@ PROGRAM HmiStatus
         START, MOVE_CMD, STOP, FAULT_ACTIVE : BOOL;
         CTRL_STATUS, PHASE, CYCLES : INT;
     END_VAR
-    STATES_0_15 := FlagBit(ST0, 0) OR FlagBit(ST1, 1) OR FlagBit(ST2, 2) OR FlagBit(ST3, 3)
-        OR FlagBit(ST4, 4) OR FlagBit(ST5, 5) OR FlagBit(ST6, 6) OR FlagBit(ST7, 7)
-        OR FlagBit(ST8, 8) OR FlagBit(ST9, 9) OR FlagBit(ST10, 10) OR FlagBit(ST11, 11)
-        OR FlagBit(ST12, 12) OR FlagBit(ST13, 13) OR FlagBit(ST14, 14) OR FlagBit(ST15, 15);
-    STATES_16_21 := FlagBit(ST16, 0) OR FlagBit(ST17, 1) OR FlagBit(ST18, 2) OR FlagBit(ST19, 3)
-        OR FlagBit(ST20, 4) OR FlagBit(ST21, 5);
+    VAR
+        w0, w1 : WORD;
+    END_VAR
+    (* one IF per flag: cheaper than a function call per bit, the same words *)
+    w0 := WORD#16#0000;
+    IF ST0 THEN w0 := w0 OR WORD#16#0001; END_IF;
+    IF ST1 THEN w0 := w0 OR WORD#16#0002; END_IF;
+    IF ST2 THEN w0 := w0 OR WORD#16#0004; END_IF;
+    IF ST3 THEN w0 := w0 OR WORD#16#0008; END_IF;
+    IF ST4 THEN w0 := w0 OR WORD#16#0010; END_IF;
+    IF ST5 THEN w0 := w0 OR WORD#16#0020; END_IF;
+    IF ST6 THEN w0 := w0 OR WORD#16#0040; END_IF;
+    IF ST7 THEN w0 := w0 OR WORD#16#0080; END_IF;
+    IF ST8 THEN w0 := w0 OR WORD#16#0100; END_IF;
+    IF ST9 THEN w0 := w0 OR WORD#16#0200; END_IF;
+    IF ST10 THEN w0 := w0 OR WORD#16#0400; END_IF;
+    IF ST11 THEN w0 := w0 OR WORD#16#0800; END_IF;
+    IF ST12 THEN w0 := w0 OR WORD#16#1000; END_IF;
+    IF ST13 THEN w0 := w0 OR WORD#16#2000; END_IF;
+    IF ST14 THEN w0 := w0 OR WORD#16#4000; END_IF;
+    IF ST15 THEN w0 := w0 OR WORD#16#8000; END_IF;
+    w1 := WORD#16#0000;
+    IF ST16 THEN w1 := w1 OR WORD#16#0001; END_IF;
+    IF ST17 THEN w1 := w1 OR WORD#16#0002; END_IF;
+    IF ST18 THEN w1 := w1 OR WORD#16#0004; END_IF;
+    IF ST19 THEN w1 := w1 OR WORD#16#0008; END_IF;
+    IF ST20 THEN w1 := w1 OR WORD#16#0010; END_IF;
+    IF ST21 THEN w1 := w1 OR WORD#16#0020; END_IF;
+    STATES_0_15 := w0;
+    STATES_16_21 := w1;
     IF PH_CHECK THEN
         PHASE := 1;
     ELSIF PH_PICK THEN

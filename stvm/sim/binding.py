@@ -108,6 +108,8 @@ class Ports:
         self.analog_out = resolve(binding.analog_outputs, "Q")
         self.analog_in = resolve(binding.analog_inputs, "I")
         self.digital_in = resolve(binding.digital_inputs, "I")
+        outs = self.digital_out + self.analog_out
+        self._out_cells = [(p.store, p.offset) for p in outs]
         self._analog_in_by_plant = [(p.plant, p.store, p.offset) for p in self.analog_in]
         self._digital_in_by_plant = [(p.plant, p.store, p.offset) for p in self.digital_in]
 
@@ -121,6 +123,10 @@ class Ports:
             v = digital.get(name)
             if v is not None:
                 store[offset] = 1 if v else 0
+
+    def output_image(self) -> tuple[int, ...]:
+        """The raw values of every bound output, to tell cheaply whether any changed."""
+        return tuple([store[offset] for store, offset in self._out_cells])
 
     def digital(self) -> dict[str, bool]:
         """The PLC's discrete outputs by plant point."""

@@ -14,13 +14,13 @@ same requests as on the machine.
 from __future__ import annotations
 
 import math
+import struct
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from plant import kinematics
 from plant.config import PlantConfig
 from plant.manipulator import make_plant
 from stvm.sim.binding import IoBinding, Ports
@@ -112,6 +112,7 @@ class ClosedLoop:
         self.dt = plc.tick_ns * 1e-9
         self.plc_seconds = 0.0
         self.plant_seconds = 0.0
+        self._last_outputs: tuple[int, ...] | None = None
         plc.add_io(self)
 
     def on_inputs(self, plc: Any) -> None:
@@ -121,7 +122,11 @@ class ClosedLoop:
 
     def on_outputs(self, plc: Any, dt_ns: int) -> None:
         t0 = time.perf_counter()
-        self.plant.set_outputs(self.ports.digital(), self.ports.analog())
+        image = self.ports.output_image()
+        if image != self._last_outputs:
+            # the plant treats a repeated command as a no-op, so skipping it is exact
+            self._last_outputs = image
+            self.plant.set_outputs(self.ports.digital(), self.ports.analog())
         self.plant.step(dt_ns * 1e-9)
         self.plant_seconds += time.perf_counter() - t0
 
@@ -152,8 +157,9 @@ def _columns(binding: IoBinding) -> list[str]:
 
 def declared_points(project: Any) -> dict[str, Point]:
     """The pick, place and rest points as the sources declare them (the ``:=`` initial values
-    of PICK_X .. REST_Z in st_src/config.st, 0 where none is declared): the single source of
-    the cycle's defaults."""
+    of PICK_X .. REST_Z in st_src/config.st, 0 where none is declared). The engine writes
+    them into the fields at a cold start; this reads them from the checked program, for tests
+    and reports."""
     globals_ = project.program.globals
     out: dict[str, Point] = {}
     for key, names in POINT_GLOBALS.items():
@@ -166,14 +172,13 @@ def declared_points(project: Any) -> dict[str, Point]:
     return out
 
 
-def write_points(memory: Any, defaults: dict[str, Point], pick: Point | None = None,
-                 place: Point | None = None, rest: Point | None = None) -> None:
-    """Write the cycle's points into the HMI fields, ``defaults`` for those not given.
-
-    Workaround: the engine does not yet apply the initial values of located variables (the
-    fields start at 0), so the declared values are written as the HMI would write them. """
+def write_points(memory: Any, pick: Point | None = None, place: Point | None = None,
+                 rest: Point | None = None) -> None:
+    """Write the given points into the HMI fields, as the HMI would; a point not given keeps
+    what the field holds (at a cold start, the initial value st_src/config.st declares)."""
     for key, p in (("pick", pick), ("place", place), ("rest", rest)):
-        _write_point(memory, HMI[key], defaults[key] if p is None else p)
+        if p is not None:
+            _write_point(memory, HMI[key], p)
 
 
 def _write_point(memory: Any, addrs: Sequence[str], p: Point) -> None:
@@ -205,7 +210,7 @@ def run(setup: SimSetup, project: Any = None,
     # the first scan activates the initial steps only (no transition is tested), and the
     # controller clears HMI requests at the end of every scan: issue commands after it
     loop.step()
-    write_points(mem, declared_points(project), setup.pick, setup.place, setup.rest)
+    write_points(mem, setup.pick, setup.place, setup.rest)
     if setup.command == "move":
         if setup.target is None:
             raise ValueError("command 'move' needs a target")
@@ -220,7 +225,8 @@ def run(setup: SimSetup, project: Any = None,
     trace = Trace(_columns(binding))
     recorder = _Recorder(mem, plant, binding) if setup.trace else None
     n_max = int(math.ceil(setup.until_s / loop.dt - 1e-9))
-    cycles0 = int(mem[HMI["cycles"]])
+    cycles_word = word_reader(mem, HMI["cycles"] if setup.command == "start" else HMI["status"])
+    cycles0 = cycles_word()
     done_at: int | None = None
     settle_scans = int(round(setup.settle_s / loop.dt))
     scans = 1
@@ -231,7 +237,8 @@ def run(setup: SimSetup, project: Any = None,
             trace.append(recorder.row(plc.now_ns * 1e-9))
         if progress is not None and k % 20 == 0:
             progress(scans / n_max, f"t={scans * loop.dt:6.1f} s")
-        if done_at is None and _finished(mem, setup, cycles0):
+        if done_at is None and setup.command != "none" and (
+                cycles_word() > cycles0 if setup.command == "start" else cycles_word() == 2):
             done_at = scans
         if setup.stop_when_done and done_at is not None and scans - done_at >= settle_scans:
             break
@@ -245,41 +252,64 @@ def run(setup: SimSetup, project: Any = None,
         wall_seconds=time.perf_counter() - wall0, plant=plant, plc=plc)
 
 
-def _finished(mem: Any, setup: SimSetup, cycles0: int) -> bool:
-    if setup.command == "start":
-        return int(mem[HMI["cycles"]]) > cycles0
-    if setup.command == "move":
-        return int(mem[HMI["status"]]) == 2
-    return False
+def word_reader(mem: Any, address: str) -> Callable[[], int]:
+    """A reader of one signed 16-bit word resolved once (no address parsing per scan)."""
+    a = mem.profile.parse(address)
+    if a.width != 16:
+        raise ValueError(f"{address} is not a 16-bit word")
+    store, offset = mem.store(a.store), a.offset
+    return lambda: ((store[offset] ^ 0x8000) - 0x8000)
+
+
+def _float32_pair(store: Any, offset: int) -> Callable[[], float]:
+    unpack, pack = struct.Struct("<f").unpack, struct.Struct("<HH").pack
+    return lambda: unpack(pack(store[offset], store[offset + 1]))[0]
 
 
 class _Recorder:
-    """Reads one trace row per scan through resolved addresses."""
+    """One trace row per scan, read straight from the image's stores (addresses resolved once).
+
+    The tool point is the plant's forward kinematics (``plant.kinematics.tool_position``: the
+    wrist centre plus the radial gripper) written out with ``math``, because a per-row numpy
+    call would cost more than the scan it records.
+    """
 
     def __init__(self, mem: Any, plant: Any, binding: IoBinding) -> None:
         parse = mem.profile.parse
-        self.mem = mem
+
+        def reader(text: str) -> Callable[[], float]:
+            a = parse(text)
+            store, offset = mem.store(a.store), a.offset
+            if a.kind == "real":
+                return _float32_pair(store, offset)
+            if a.width == 1:
+                return lambda: 1.0 if store[offset] else 0.0
+            if a.width == 16:
+                return lambda: float((store[offset] ^ 0x8000) - 0x8000)
+            return lambda: float(mem.read(a))
+
         self.plant = plant
-        self.words = [parse(a) for a in ("%MF202", "%MF302", "%MF402", *HMI["act"],
-                                         *HMI["dis"], "%MF200", "%MF306", "%MF407")]
-        self.douts = [parse(a) for a, _ in binding.digital_outputs]
-        self.ao = parse(binding.analog_outputs[0][0]) if binding.analog_outputs else None
-        self.s0, self.s1 = parse(HMI["states0"]), parse(HMI["states1"])
-        self.hmi = [parse(HMI[k]) for k in ("phase", "status", "fault")]
-        self.geom = plant.config.geometry
+        self.readers = [reader(a) for a in (*HMI["plc_deg"], *HMI["act"], *HMI["dis"],
+                                            *HMI["sp_deg"])]
+        self.readers += [reader(a) for a, _ in binding.digital_outputs]
+        self.ao = reader(binding.analog_outputs[0][0]) if binding.analog_outputs else None
+        s0, s1 = parse(HMI["states0"]), parse(HMI["states1"])
+        self.s0, self.s1 = (mem.store(s0.store), s0.offset), (mem.store(s1.store), s1.offset)
+        self.hmi = [reader(HMI[k]) for k in ("phase", "status", "fault")]
+        g = plant.config.geometry
+        self.geom = (g.d1, g.a2, g.a3, g.gripper_length)
 
     def row(self, t: float) -> list[float]:
-        mem, plant = self.mem, self.plant
-        read = mem.read
-        q = plant.q
-        tool = kinematics.tool_position(q, self.geom)
-        out = [t, math.degrees(q[0]), math.degrees(q[1]), math.degrees(q[2])]
-        out += [float(read(a)) for a in self.words]
-        out += [1.0 if read(a) else 0.0 for a in self.douts]
-        out.append(float(read(self.ao)) if self.ao is not None else 0.0)
-        out.append(float(active_step(int(read(self.s0, "unsigned")),
-                                     int(read(self.s1, "unsigned")))))
-        out += [float(read(a)) for a in self.hmi]
-        out.append(1.0 if plant.gripper_closed else 0.0)
-        out += [tool[0] * 100.0, tool[1] * 100.0 - Y_OFFSET_CM, tool[2] * 100.0]
+        q1, q2, q3 = (float(v) for v in self.plant.q)
+        d1, a2, a3, grip = self.geom
+        reach = a2 * math.cos(q2) + a3 * math.cos(q2 + q3) + grip
+        out = [t, math.degrees(q1), math.degrees(q2), math.degrees(q3)]
+        out += [r() for r in self.readers]
+        out.append(self.ao() if self.ao is not None else 0.0)
+        (st0, o0), (st1, o1) = self.s0, self.s1
+        out.append(float(active_step(st0[o0], st1[o1])))
+        out += [r() for r in self.hmi]
+        out.append(1.0 if self.plant.gripper_closed else 0.0)
+        out += [math.cos(q1) * reach * 100.0, math.sin(q1) * reach * 100.0 - Y_OFFSET_CM,
+                (d1 + a2 * math.sin(q2) + a3 * math.sin(q2 + q3)) * 100.0]
         return out

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from plant import kinematics
 from plant.manipulator import make_plant
 from stvm.sim import ClosedLoop, IoBinding, SimSetup, run, summarize
-from stvm.sim.loop import HMI, declared_points, default_sources, load_controller, write_points
+from stvm.sim.loop import HMI, default_sources, load_controller
 from stvm.sim.reference import IK_OK, base_m_to_hmi, ik_reference
 
 MOVE_STEPS = (5, 6, 12, 13, 19, 20)
@@ -75,8 +75,7 @@ def _loop(project, level="flow", seed=0):
 def test_stop_when_joint_moving_then_next_scan_closes_every_valve_and_returns_to_state0(project):
     loop = _loop(project)
     mem = loop.memory
-    loop.step()
-    write_points(mem, declared_points(project))
+    loop.step()                                  # the points hold their declared defaults
     mem[HMI["start"]] = True
     for _ in range(400):
         loop.step()
@@ -147,3 +146,13 @@ def test_cycle_when_random_reachable_pick_and_place_then_completes_without_hard_
     for k, (lo, hi) in enumerate(stops, start=1):
         q = r.trace[f"q{k}_deg"]
         assert np.all(q > lo + 0.2) and np.all(q < hi - 0.2)
+
+
+def test_trace_when_recorded_then_tool_columns_are_the_plant_forward_kinematics(cycle):
+    tr = cycle.trace
+    geom = cycle.plant.config.geometry
+    for i in range(0, len(tr), 37):
+        q = [math.radians(tr[f"q{k}_deg"][i]) for k in (1, 2, 3)]
+        want = base_m_to_hmi(tuple(kinematics.tool_position(q, geom)))
+        got = (tr["tool_x_cm"][i], tr["tool_y_cm"][i], tr["tool_z_cm"][i])
+        assert max(abs(a - b) for a, b in zip(got, want, strict=True)) < 1e-9, (i, got, want)

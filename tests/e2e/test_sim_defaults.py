@@ -2,8 +2,8 @@
 
 The engine writes located variables' declared initial values at a cold start
 (``PICK_X AT %MD140 : REAL := 42.0`` holds 42.0 before the first scan), so the HMI fields hold
-the declared points and ``stvm hmi start`` against ``stvm serve`` runs the cycle on them.
-(``stvm.sim.loop.write_points`` still writes the same values; it is now redundant.)
+the declared points, ``stvm sim`` without ``--pick/--place/--rest`` runs the cycle on them
+(it writes only the points it is given) and ``stvm hmi start`` against ``stvm serve`` too.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from stvm.modbus.client import HmiClient
+from stvm.sim import SimSetup, run
 from stvm.sim.loop import HMI, POINT_GLOBALS, declared_points, default_sources, load_controller
 from stvm.sim.reference import IK_LIMITS_DEG, IK_OK, ik_reference
 
@@ -46,6 +47,12 @@ def test_defaults_when_solved_then_each_point_reachable_inside_the_limits_with_m
         assert ref.status == IK_OK, (key, p, ref)
         for t, (lo, hi) in zip(ref.theta, IK_LIMITS_DEG, strict=True):
             assert lo + 2.0 <= t <= hi - 2.0, (key, p, ref.theta)
+
+
+def test_sim_when_no_points_given_then_the_cycle_runs_on_the_declared_defaults(project):
+    r = run(SimSetup(until_s=0.6, stop_when_done=False), project)
+    assert r.points == declared_points(project)
+    assert r.final_status == 1                         # checked and accepted: busy
 
 
 def test_defaults_when_first_scan_then_hmi_fields_hold_the_declared_values(project):

@@ -16,10 +16,8 @@ from stvm.sim import ClosedLoop, IoBinding
 from stvm.sim.loop import (
     HMI,
     active_step,
-    declared_points,
     default_sources,
     load_controller,
-    write_points,
 )
 
 # the seed's used transition bits (symbol table "Yes")
@@ -49,7 +47,6 @@ def _loop(project):
     plant = make_plant("flow", None, 0)
     loop = ClosedLoop(plc, plant, IoBinding.from_plant(plant.config))
     loop.step()
-    write_points(loop.memory, declared_points(project))
     return loop
 
 
