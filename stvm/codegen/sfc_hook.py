@@ -15,7 +15,13 @@ step index ``i`` is the ``i``-th declared step) and returns its ``ChartRuntime``
 the POU's ST statements, if any, stores what they assigned back into the instance, then calls
 ``self._sfc.scan(_now)`` (so ``SFCReset := stop;`` acts in the same scan, and an action's
 assignment is the one that stays). In expressions ``step.X`` is
-``self._sfc.active[i]`` and ``step.T`` is ``self._sfc.t(i)``.
+``self._sfc.active[i]`` and ``step.T`` is ``self._sfc.t(i)``. Association indicators
+(``A(N, done)``) go into the ChartDef as written, so ``chart.indicators`` lists them; the action
+writes the indicator variable like any other variable.
+
+``action.Q`` / ``action.A`` are readable from Python (``plc["Main.Blink.Q"]``, ``stvm run
+--watch``, through :mod:`stvm.runtime.access`), not yet from ST: the checker rejects
+``Blink.Q`` (S4031, an action is not a value), so there is no symbol to generate code for.
 """
 
 from __future__ import annotations
@@ -116,12 +122,13 @@ def chart_factory(ctx: Ctx, pou: m.PouInfo) -> str:
     assert sfc is not None
     steps = tuple(StepDef(s.name, s.initial) for s in sfc.steps.values())
     const = ctx.prog.constant
-    assoc_info: list[tuple[str, str, str, Any]] = []
+    assoc_info: list[tuple[str, str, str, Any, tuple[str, ...]]] = []
     for k, (step, assoc) in enumerate(_associations(sfc)):
         dur: Any = None
         if assoc.duration is not None:
             dur = const.get(id(assoc.duration), ("method", k))
-        assoc_info.append((step.name, assoc.action, assoc.qualifier or "N", dur))
+        assoc_info.append((step.name, assoc.action, assoc.qualifier or "N", dur,
+                           tuple(assoc.indicators)))
     trans = [(tuple(s.name for s in tr.sources), tuple(s.name for s in tr.targets),
               tr.priority if tr.node.priority is not None else None,
               tr.node.name.name if tr.node.name else None) for tr in sfc.transitions]
@@ -139,10 +146,10 @@ def chart_factory(ctx: Ctx, pou: m.PouInfo) -> str:
                                 bound(f"_sfc_s_{key}") if has_var else None)
                       for key, name, has_body, has_var in actions)
         assocs = []
-        for step, action, qual, dur in assoc_info:
+        for step, action, qual, dur, inds in assoc_info:
             if isinstance(dur, tuple):
                 dur = bound(f"_sfc_d{dur[1]}")
-            assocs.append(Association(step, action, qual, dur))
+            assocs.append(Association(step, action, qual, dur, inds))
         init_flag = ((lambda: bool(inst.SFCINIT)) if "SFCINIT" in flags else None)
         reset_flag = ((lambda: bool(inst.SFCRESET)) if "SFCRESET" in flags
                       else None)

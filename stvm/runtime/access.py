@@ -4,6 +4,9 @@
 Steps of a chart are reachable too, read-only: ``plc["Main.STATE3.X"]`` (BOOL, also spelled
 ``Main.STATE3`` as in ST) and ``plc["Main.STATE3.T"]`` (TIME, ns), for a chart in a PROGRAM or
 in an FB instance (``Main.graph.STATE3.X``), so ``stvm run --watch`` and traces can follow steps.
+Actions likewise: ``plc["Main.Blink.Q"]`` (BOOL, the action control output Q after the last
+scan) and ``plc["Main.Blink.A"]`` (Q, or the scan in which Q fell), for defined ACTIONs and
+BOOL-variable actions (the variable itself holds Q too).
 
 A path is resolved once to an :class:`Accessor` (cached by the PLC), using the semantic model
 for types and array bounds, so reading a traced variable every scan costs one attribute or
@@ -83,6 +86,22 @@ class StepAccessor(Accessor):
     def set(self, value: Any) -> None:
         raise PathError(f"{self.path}: a step flag is read-only (use plc.sfc(...).reset() "
                         f"or the chart's transitions)")
+
+
+@dataclass(slots=True)
+class ActionAccessor(Accessor):
+    """``action.Q`` / ``action.A`` of one chart instance: ``container`` is its ChartRuntime,
+    ``key`` the action's index in the ChartDef, ``flag`` "Q" or "A". Read-only."""
+
+    flag: str = "Q"
+
+    def get(self) -> Any:
+        if self.flag == "Q":
+            return self.container.q(self.key)
+        return self.container.a(self.key)
+
+    def set(self, value: Any) -> None:
+        raise PathError(f"{self.path}: an action flag is read-only (the chart's steps drive it)")
 
 
 def _view(ty: t.Type) -> str:
@@ -172,11 +191,14 @@ def resolve(plc: Any, path: str) -> Accessor:
         if acc is not None:
             cur_obj, cur_type = acc.get(), acc.type
         step = _step_accessor(prog, cur_obj, cur_type, name, rest[k + 1:], path)
+        if step is None:
+            step = _action_accessor(prog, cur_obj, cur_type, name, rest[k + 1:], path)
         if step is not None:
             acc, used = step
             k += used
             if k < len(rest):
-                raise PathError(f"{path}: a step has only the flags .X and .T")
+                raise PathError(f"{path}: a step has only the flags .X and .T, "
+                                f"an action .Q and .A")
             return acc
         acc = _member(plc, prog, cur_obj, cur_type, name, path)
         if index:
@@ -209,6 +231,27 @@ def _step_accessor(prog: m.CheckedProgram, obj: Any, ty: t.Type, name: str,
         used = 2
     ty_flag = t.BOOL if flag == "X" else t.TIME
     return StepAccessor(path, ty_flag, chart, keys.index(name.upper()), flag=flag), used
+
+
+def _action_accessor(prog: m.CheckedProgram, obj: Any, ty: t.Type, name: str,
+                     after: list[tuple[str, str]], path: str) -> tuple[Accessor, int] | None:
+    """(accessor, 2) when ``name`` is an action of the chart of ``obj``'s POU followed by a
+    flag (a BOOL-variable action without a flag is the variable itself)."""
+    b = values.base(ty)
+    if not isinstance(b, t.FbT):
+        return None
+    pou = prog.pous.get(b.name.upper())
+    if pou is None or pou.sfc is None or name.upper() not in pou.sfc.actions:
+        return None
+    if not after and name.upper() in pou.variables:
+        return None
+    if not after or after[0][0].upper() not in ("Q", "A") or after[0][1]:
+        raise PathError(f"{path}: an action has only the flags .Q and .A")
+    chart = getattr(obj, "_sfc", None)
+    if chart is None:
+        raise PathError(f"{path}: the chart of {pou.name} is not running")
+    flag = after[0][0].upper()
+    return ActionAccessor(path, t.BOOL, chart, chart.action_index(name), flag=flag), 2
 
 
 def _split(text: str) -> list[tuple[str, str]]:
