@@ -318,20 +318,47 @@ class CallMixin:
                 later.append(name)
             else:
                 out[name] = self.expr(arg, sc)
-        for name in later:
+        def group_hint(name: str) -> t.Type | None:
             p = std.param(name) or (ins[-1] if ins else None)
+            if p is None:
+                return None
+            if p.type not in t.GENERIC_FAMILIES:
+                return t.elementary(p.type)
             h: t.Type | None = None
-            if p is not None and p.type not in t.GENERIC_FAMILIES:
-                h = t.elementary(p.type)
-            elif p is not None:
-                for other, typ in out.items():
-                    q = std.param(other) or ins[-1]
-                    if p.binds and q.binds == p.binds and hint_of(typ) is not None:
-                        h = hint_of(typ) if h is None else (t.common_type(h, typ) or h)
-                if h is None and p.binds and p.binds == std.returns_binds:
-                    h = hint
+            for other, typ in out.items():
+                q = std.param(other) or ins[-1]
+                if other != name and p.binds and q.binds == p.binds and \
+                        hint_of(typ) is not None:
+                    h = hint_of(typ) if h is None else (t.common_type(h, typ) or h)
+            if h is None and p.binds and p.binds == std.returns_binds:
+                h = hint
+            return h
+
+        blind: list[tuple[str, bool]] = []  # typed without a context; clean (no diagnostic)
+        for name in later:
+            h = group_hint(name)
+            before = len(self.diags)
             out[name] = self.expr(bound[name], sc, h)
+            if h is None:
+                blind.append((name, len(self.diags) == before))
+        # an argument typed before its type variable had a context (``GT(MOVE(0), u)`` with
+        # ``u : ULINT``): typed again with the context the later arguments gave, when the
+        # first typing reported nothing (its side tables are cleared first)
+        for name, clean in blind:
+            h = group_hint(name)
+            if clean and h is not None and hint_of(out[name]) != h:
+                self._forget(bound[name])
+                out[name] = self.expr(bound[name], sc, h)
         return {name: out[name] for name in bound}
+
+    def _forget(self: Resolver, e: n.Expr) -> None:
+        """Drop what typing recorded for ``e`` and the nodes below it, before typing it again."""
+        from stvm.semantics.rules.context import fast_walk
+        prog = self.prog
+        for node in fast_walk(e, []):
+            key = id(node)
+            for table in (prog.expr_type, prog.coerce, prog.constant, prog.call):
+                table.pop(key, None)
 
     def bind_std(self: Resolver, node: Any, args: tuple[n.Arg, ...], std: StdFunction,
                  sc: Scope, instance: n.Expr | None = None, hint: t.Type | None = None

@@ -170,3 +170,16 @@ def test_generic_call_when_a_literal_is_out_of_range_then_not_typed_as_target(
         assert prog.expr_type[id(prog.pous["P"].node.body[0].value)] != t.ELEMENTARY[typ]
     else:
         assert _errors(analysis)
+
+
+@pytest.mark.parametrize("stmt", [
+    "b := GT(MOVE(0), SEL(TRUE, ULINT#0, ULINT#0));",
+    "b := GT(MAX(1, 2), u);",
+    "b := EQ(MOVE(0), MOVE(7), u);",
+])
+def test_generic_call_when_context_comes_from_a_later_argument_then_typed_by_it(
+        stmt: str) -> None:
+    analysis = _analyze(stmt, "b : BOOL; u : ULINT;")
+    assert _errors(analysis) == []
+    prog, value = _call(analysis)
+    assert {ty for _, ty in prog.call[id(value)].overload.params} == {t.ULINT}
