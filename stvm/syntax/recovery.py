@@ -191,8 +191,10 @@ class Recovery:
             rest -= _VAR_KINDS
         if _EXPRESSION_STARTS <= rest:
             words.append("an expression")
+            # MOD, AND, OR and XOR start an expression only as function names (MOD(a, b))
             rest = {t for t in rest if t not in _REGEX_WORDS and t not in (
-                "NOT", "LPAR", "MINUS", "PLUS", "TRUE", "FALSE", "IDENT", "LOCATION")}
+                "NOT", "LPAR", "MINUS", "PLUS", "TRUE", "FALSE", "IDENT", "LOCATION",
+                "MOD", "AND", "OR", "XOR")}
         if _OPERATORS <= rest or "OR" in rest:  # after LALR reductions only OR may remain
             words.append("an operator")
             rest -= {"PLUS", "MINUS", "STAR", "SLASH", "POW", "MOD", "OR", "OR_ELSE", "XOR",

@@ -129,6 +129,13 @@ def test_parse_when_calls_then_formal_positional_and_outputs():
                                         n.NamedArg("y", n.IntLiteral(2))))
 
 
+def test_parse_when_operator_keywords_called_as_functions_then_calls():
+    pos = (n.PositionalArg(n.Name("a")), n.PositionalArg(n.Name("b")))
+    assert _expr("MOD(a, b)") == n.Call("MOD", pos)
+    assert _expr("and(a, b) OR XOR(a, b)") == n.Binary("OR", n.Call("and", pos), n.Call("XOR", pos))
+    assert _expr("a MOD OR(a, b)") == n.Binary("MOD", n.Name("a"), n.Call("OR", pos))
+
+
 def test_parse_when_access_paths_then_member_index_deref_and_bit():
     assert _expr("a[i, 2].b^.c.3") == n.BitAccess(n.Member(n.Deref(n.Member(
         n.Index(n.Name("a"), (n.Name("i"), n.IntLiteral(2))), "b")), "c"), 3)
