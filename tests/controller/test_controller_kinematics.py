@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 import pytest
-from conftest import harness
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+from st_harness import harness
 
 from plant import kinematics
 from stvm.sim.reference import (

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from conftest import harness
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from st_harness import harness
 
 from stvm.sim.reference import TwidoPidRef
 

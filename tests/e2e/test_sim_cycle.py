@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from datetime import timedelta
 
 import numpy as np
 import pytest
@@ -125,8 +126,15 @@ def test_sim_when_same_seed_twice_then_identical_traces(project):
     assert a.trace.rows() != c.trace.rows()
 
 
-# random reachable pairs: joint poses away from the stops, in front of the base axis
-pose = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-122.0, -75.0))
+# --- properties over random reachable pick/place pairs -----------------------------------------
+# Targets are drawn in joint space and turned into tool points, so every example is reachable by
+# construction; the rest point is the default (40, 5, 12). One example is one whole cycle, bounded
+# by until_s = 400 s of simulated time (at most 2667 scans, well under a second of CPU).
+SETTLE_TOLERANCE = 2   # PLC integer degrees: after MAX_TRIES decisions a move ends on passing
+POSE_WIDE = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-122.0, -75.0))
+POSE_SEED = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-122.0, -100.0))
+PROPERTY = settings(max_examples=40, deadline=timedelta(seconds=20),
+                    suppress_health_check=[HealthCheck.function_scoped_fixture])
 
 
 def _tool_hmi(q_deg):
@@ -134,18 +142,53 @@ def _tool_hmi(q_deg):
     return tuple(round(v, 2) for v in base_m_to_hmi(tuple(kinematics.tool_position(q))))
 
 
-@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(pose, pose)
-def test_cycle_when_random_reachable_pick_and_place_then_completes_without_hard_stop(
-        project, q_pick, q_place):
+def _random_cycle(project, q_pick, q_place):
     pick, place = _tool_hmi(q_pick), _tool_hmi(q_place)
     assume(ik_reference(*pick).status == IK_OK and ik_reference(*place).status == IK_OK)
     r = run(SimSetup(pick=pick, place=place, until_s=400.0), project)
-    assert r.completed and r.final_fault == 0
+    assert r.completed and r.final_fault == 0 and r.final_status == 2
+    s = summarize(r)
+    assert [a.name for a in s.arrivals] == ["pick", "place", "rest"]
+    assert s.gripper_closed_through_transfer
+    for a in s.arrivals:
+        assert max(abs(e) for e in a.plc_error) <= SETTLE_TOLERANCE, a
+    return r, s
+
+
+@PROPERTY
+@given(POSE_WIDE, POSE_WIDE)
+def test_cycle_when_random_reachable_pick_and_place_then_completes_without_hard_stop(
+        project, q_pick, q_place):
+    """Domain: pick and place are the tool points (HMI frame, cm, rounded to 0.01 cm) of joint
+    poses drawn uniformly with theta1 in [-50, 100], theta2 in [-30, 35] and theta3 in
+    [-122, -75] degrees (inside the IK windows -64..110, -42..42, -130..-50 with 14, 7..12 and
+    8..25 degrees to spare), kept when the reference IK accepts the rounded point (front,
+    elbow-up). Claim: the cycle completes (status 2, no fault), the gripper holds the part from
+    pick to place, every arrival ends within the settle tolerance (PLC integer error <= 2) and
+    no joint comes within 0.2 degree of a hard stop."""
+    r, _ = _random_cycle(project, q_pick, q_place)
     stops = [(j.q_min_deg, j.q_max_deg) for j in r.plant.config.joints]
     for k, (lo, hi) in enumerate(stops, start=1):
         q = r.trace[f"q{k}_deg"]
         assert np.all(q > lo + 0.2) and np.all(q < hi - 0.2)
+
+
+@PROPERTY
+@given(POSE_SEED, POSE_SEED)
+def test_cycle_when_random_pair_with_theta3_minus100_to_minus122_then_true_angles_close(
+        project, q_pick, q_place):
+    """Domain: as above but theta3 in [-122, -100] degrees (theta1 in [-50, 100], theta2 in
+    [-30, 35]), where the PLC's joint-3 line (the listing's, |-10.564 v - 30.77|) is within
+    1.2 degrees of the plant's chapter-5 line. Claim: at each arrival the true joint 1 and 2
+    angles are within 2 degrees of the reference IK, and joint 3 within 5 degrees: joint 3 runs
+    about 3 degrees per scan even at its PID's lower limit, so a move often ends through the
+    settle rule, up to 2 integer degrees past its setpoint, plus the calibration offset and
+    the rounding (the worst seen over 1500 random arrivals was 4.0 degrees; docs/controller.md,
+    Known limitations)."""
+    _, s = _random_cycle(project, q_pick, q_place)
+    for a in s.arrivals:
+        e1, e2, e3 = (abs(e) for e in a.joint_error_deg)
+        assert e1 < 2.0 and e2 < 2.0 and e3 < 5.0, a
 
 
 def test_trace_when_recorded_then_tool_columns_are_the_plant_forward_kinematics(cycle):
