@@ -245,8 +245,8 @@ def store_stmts(ctx: Ctx, target: n.Expr, code: str) -> list[str]:
         return located.write(sym.address, sym.type, code, ctx.temp())
     if isinstance(target, n.Member):
         obj = ex.obj_code(ctx, target.base)
-        if isinstance(sym, m.StepFlagSymbol):
-            raise CodegenError("a step flag cannot be assigned", target.span)
+        if isinstance(sym, (m.StepFlagSymbol, m.ActionFlagSymbol)):
+            raise CodegenError("an SFC flag cannot be assigned", target.span)
         return [f"{obj}.{_member_attr(sym, target)} = {code}"]
     if isinstance(target, n.Index):
         lst, off = ex.index_code(ctx, target)

@@ -143,6 +143,10 @@ def _member(ctx: Ctx, e: n.Member) -> tuple[str, bool]:
     sym = ctx.symbol(e)
     if isinstance(sym, m.StepFlagSymbol):
         return step_flag(ctx, sym.step, sym.flag.upper()), True
+    if isinstance(sym, m.ActionFlagSymbol):
+        from stvm.codegen import sfc_hook
+
+        return sfc_hook.action_flag_code(ctx, sym.action, sym.flag.upper()), True
     if isinstance(sym, m.EnumValueSymbol):
         return repr(sym.value), True
     obj = obj_code(ctx, e.base)

@@ -19,9 +19,11 @@ assignment is the one that stays). In expressions ``step.X`` is
 (``A(N, done)``) go into the ChartDef as written, so ``chart.indicators`` lists them; the action
 writes the indicator variable like any other variable.
 
-``action.Q`` / ``action.A`` are readable from Python (``plc["Main.Blink.Q"]``, ``stvm run
---watch``, through :mod:`stvm.runtime.access`), not yet from ST: the checker rejects
-``Blink.Q`` (S4031, an action is not a value), so there is no symbol to generate code for.
+``action.Q`` / ``action.A`` (an :class:`~stvm.semantics.model.ActionFlagSymbol`) are
+``self._sfc.q(j)`` / ``self._sfc.a(j)``, ``j`` = the action's index in ``SfcInfo.actions``,
+which is the order :func:`chart_factory` builds the ``ActionDef``s in. Read by the POU's own
+statements they are the last scan's flags (the statements run before ``scan``); Python reads
+the same flags as ``plc["Main.Blink.Q"]`` (:mod:`stvm.runtime.access`).
 """
 
 from __future__ import annotations
@@ -50,6 +52,17 @@ def step_flag_code(ctx: Ctx, step: m.StepSymbol, flag: str) -> str:
         raise CodegenError(f"step {step.name} is read outside its chart")
     i = _step_index(pou, step)
     return f"self._sfc.active[{i}]" if flag == "X" else f"self._sfc.t({i})"
+
+
+def action_flag_code(ctx: Ctx, action: m.ActionSymbol, flag: str) -> str:
+    """``action.Q`` / ``action.A`` of the current POU's chart."""
+    pou = ctx.pou
+    if pou is None or pou.sfc is None or action.pou.upper() != pou.key:
+        raise CodegenError(f"action {action.name} is read outside its chart")
+    for j, key in enumerate(pou.sfc.actions):  # the ActionDef order of chart_factory
+        if key == action.name.upper():
+            return f"self._sfc.{'q' if flag == 'Q' else 'a'}({j})"
+    raise CodegenError(f"action {action.name} is not in the chart of {pou.name}")
 
 
 def emit_chart_methods(ctx: Ctx, pou: m.PouInfo) -> None:

@@ -8,7 +8,14 @@ from typing import TYPE_CHECKING, Any
 from stvm.diagnostics import codes
 from stvm.semantics import types as t
 from stvm.semantics.exprs import NC
-from stvm.semantics.model import FieldSymbol, ParamSymbol, StepFlagSymbol, StepSymbol
+from stvm.semantics.model import (
+    ActionFlagSymbol,
+    ActionSymbol,
+    FieldSymbol,
+    ParamSymbol,
+    StepFlagSymbol,
+    StepSymbol,
+)
 from stvm.syntax import nodes as n
 
 if TYPE_CHECKING:
@@ -33,6 +40,15 @@ class AccessMixin:
                     return t.BOOL if flag == "X" else t.TIME
                 self.report(codes.NO_SUCH_MEMBER, e.span,
                             f"a step has only .X and .T, not .{e.member}")
+                return t.ERROR
+            if isinstance(sym, ActionSymbol) and sym.node is not None:
+                self.prog.symbol[id(e.base)] = sym
+                flag = e.member.upper()
+                if flag in ("Q", "A"):
+                    self.prog.symbol[id(e)] = ActionFlagSymbol(sym, flag)
+                    return t.BOOL
+                self.report(codes.NO_SUCH_MEMBER, e.span,
+                            f"an action has only .Q and .A, not .{e.member}")
                 return t.ERROR
             key = e.base.name.upper()
             if sym is None and (key in self.tables.pous or self.std_lookup(key)):

@@ -27,7 +27,9 @@ units (the program keeps the units alive, so the ids stay valid):
     (a named transition assigning its own name). For every ``Member``: the member's symbol:
     the FB variable's :class:`VarSymbol` for a user FB, a :class:`ParamSymbol` for a standard
     FB, a :class:`FieldSymbol` for a struct field, a :class:`StepFlagSymbol` for ``step.X`` /
-    ``step.T``. For every ``EnumLiteral`` (``Color#Red``): an :class:`EnumValueSymbol`. For
+    ``step.T``, an :class:`ActionFlagSymbol` for ``action.Q`` / ``action.A`` of an ``ACTION``
+    of the POU's own chart (BOOL, read-only; the base ``Name`` maps to the
+    :class:`ActionSymbol`). For every ``EnumLiteral`` (``Color#Red``): an :class:`EnumValueSymbol`. For
     every ``Ident`` of a ``For`` loop variable: its :class:`VarSymbol`. ``Location`` nodes in
     expressions (``%MW10`` used directly) map to a :class:`LocatedSymbol`.
 ``constant[id(expr)] -> value``
@@ -121,6 +123,17 @@ class ActionSymbol:
     variable: VarSymbol | None = None
 
 
+@dataclass(frozen=True, slots=True)
+class ActionFlagSymbol:
+    """``action.Q`` (BOOL: the action control output, the action is active) or ``action.A``
+    (BOOL: Q, or the one scan in which Q falls), read-only, for an ``ACTION`` of the chart of
+    the POU that reads it. Codegen reads the engine's flag of the action whose index is the
+    action's position in ``SfcInfo.actions``."""
+
+    action: ActionSymbol
+    flag: str  # "Q" or "A"
+
+
 @dataclass(eq=False, slots=True)
 class TransitionSymbol:
     name: str
@@ -197,7 +210,7 @@ class LocatedSymbol:
 
 
 Symbol = (VarSymbol | EnumValueSymbol | StepSymbol | StepFlagSymbol | ActionSymbol
-          | TransitionSymbol | FieldSymbol | ParamSymbol | LocatedSymbol)
+          | ActionFlagSymbol | TransitionSymbol | FieldSymbol | ParamSymbol | LocatedSymbol)
 
 
 @dataclass(frozen=True, slots=True)

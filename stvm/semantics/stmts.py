@@ -9,6 +9,7 @@ from stvm.semantics import types as t
 from stvm.semantics.constants import NOT_CONSTANT
 from stvm.semantics.exprs import hint_of
 from stvm.semantics.model import (
+    ActionFlagSymbol,
     EnumValueSymbol,
     FieldSymbol,
     LocatedSymbol,
@@ -61,6 +62,10 @@ class StmtMixin:
         elif isinstance(e, n.Member):
             if isinstance(sym, StepFlagSymbol):
                 self.report(codes.NOT_ASSIGNABLE, e.span, "a step's flags are read-only")
+                return t.ERROR
+            if isinstance(sym, ActionFlagSymbol):
+                self.report(codes.NOT_ASSIGNABLE, e.span,
+                            "an action's flags are read-only: the chart keeps them")
                 return t.ERROR
             if not isinstance(sym, (VarSymbol, FieldSymbol, ParamSymbol)):
                 self.report(codes.NOT_ASSIGNABLE, e.span, "this member cannot be assigned")

@@ -57,3 +57,20 @@ def test_association_when_timed_qualifier_without_time_then_s4032(qualifier: str
 def test_association_when_untimed_qualifier_with_time_then_s4032(qualifier: str) -> None:
     assert _with_assoc(qualifier=qualifier) == ["S4032"]
     assert _with_assoc(qualifier=qualifier, duration=None) == []
+
+
+def test_action_member_when_q_or_a_then_read_only_bool_action_flag_symbol() -> None:
+    from stvm.semantics.model import ActionFlagSymbol, ActionSymbol
+    from stvm.semantics.types import BOOL
+
+    src = SRC.replace("  go := FALSE;", "  go := Fill.Q OR Fill.a;")
+    unit = parse(src).unit
+    analysis = analyze([unit], AnalysisOptions())
+    prog = analysis.program
+    assert prog is not None, [d.message for d in analysis.diagnostics]
+    members = [x for x in n.walk(unit) if isinstance(x, n.Member)]
+    got = [(prog.symbol[id(x)], prog.expr_type[id(x)]) for x in members]
+    assert [(s.action.name, s.flag, typ) for s, typ in got] == [("Fill", "Q", BOOL),
+                                                                ("Fill", "A", BOOL)]
+    assert all(isinstance(s, ActionFlagSymbol) for s, _ in got)
+    assert all(isinstance(prog.symbol[id(x.base)], ActionSymbol) for x in members)
