@@ -39,14 +39,18 @@ PROGRAM Acquire
     END_VAR
     VAR
         last2, last3 : INT;
+        a1, a2, a3 : REAL;              (* the angles, not read back from the %MD words *)
     END_VAR
     ABORT := STOP OR FAULT_ACTIVE;
-    Z_ACT1 := PotAngle(COUNTS := POT1, SLOPE := -36.28, OFFSET := 214.0);
-    Z_ACT2 := PotAngle(COUNTS := POT2, SLOPE := 11.94, OFFSET := -42.37);
-    Z_ACT3 := ABS(PotAngle(COUNTS := POT3, SLOPE := -10.564, OFFSET := -30.77));
-    Z1_ACT := REAL_TO_INT(Z_ACT1);
-    Z2_ACT := REAL_TO_INT(Z_ACT2);
-    Z3_ACT := REAL_TO_INT(Z_ACT3);
+    a1 := PotAngle(COUNTS := POT1, SLOPE := -36.28, OFFSET := 214.0);
+    a2 := PotAngle(COUNTS := POT2, SLOPE := 11.94, OFFSET := -42.37);
+    a3 := ABS(PotAngle(COUNTS := POT3, SLOPE := -10.564, OFFSET := -30.77));
+    Z_ACT1 := a1;
+    Z_ACT2 := a2;
+    Z_ACT3 := a3;
+    Z1_ACT := REAL_TO_INT(a1);
+    Z2_ACT := REAL_TO_INT(a2);
+    Z3_ACT := REAL_TO_INT(a3);
     STABLE2 := ABS(Z2_ACT - last2) <= 1;
     STABLE3 := ABS(Z3_ACT - last3) <= 1;
     last2 := Z2_ACT;
