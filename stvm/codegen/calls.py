@@ -63,18 +63,20 @@ def call_with_info(ctx: Ctx, info: m.CallInfo, e: n.Node) -> tuple[str, bool]:
         if not extra:
             return code, True
         tmp = ctx.temp()
-        stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt)) for i, tgt in extra]
+        stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt, src))
+                  for i, tgt, src in extra]
         return f"(({tmp} := {code}), {', '.join(stores)}, {tmp}[0])[-1]", True
     code, outs = _std_function_call(ctx, info, target, e)
     if not outs:
         return code, True
     tmp = ctx.temp()
-    stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt)) for i, tgt in outs]
+    stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt, src))
+              for i, tgt, src in outs]
     return f"(({tmp} := {code}), {', '.join(stores)}, None)[-1]", True
 
 
 def _user_function_call(ctx: Ctx, info: m.CallInfo, pou: m.PouInfo, e: n.Node
-                        ) -> tuple[str, list[tuple[int, n.Expr]]]:
+                        ) -> tuple[str, list[tuple[int, n.Expr, t.Type | None]]]:
     from stvm.codegen.pou import initial_code
 
     bound = {k.upper(): v for k, v in info.bound.items()}
@@ -88,18 +90,18 @@ def _user_function_call(ctx: Ctx, info: m.CallInfo, pou: m.PouInfo, e: n.Node
         else:
             args.append(ex.value(ctx, arg))
     code = ctx.em.mark(f"F_{pou.key}({', '.join(args)})", e.span)
-    extra: list[tuple[int, n.Expr]] = []
+    extra: list[tuple[int, n.Expr, t.Type | None]] = []
     outs = {k.upper(): v for k, v in info.outputs.items()}
     for i, v in enumerate(returned_names(pou), start=1):
         if v.section == "VAR_OUTPUT" and v.key in outs:
-            extra.append((i, outs[v.key]))
+            extra.append((i, outs[v.key], v.type))
         elif v.section == "VAR_IN_OUT" and v.key in bound:
-            extra.append((i, bound[v.key]))
+            extra.append((i, bound[v.key], None))
     return code, extra
 
 
 def _std_function_call(ctx: Ctx, info: m.CallInfo, fn: m.StdFunction, e: n.Node
-                       ) -> tuple[str, list[tuple[int, n.Expr]]]:
+                       ) -> tuple[str, list[tuple[int, n.Expr, t.Type | None]]]:
     name = fn.name.upper()
     params = info.overload.params
     bound = {k.upper(): v for k, v in info.bound.items()}
@@ -111,13 +113,13 @@ def _std_function_call(ctx: Ctx, info: m.CallInfo, fn: m.StdFunction, e: n.Node
         return inline, []
     fn_name = ex.std_impl(ctx, name, arg_types)
     code = ctx.em.mark(f"{fn_name}({', '.join(ex.value(ctx, a) for a in args)})", e.span)
-    outs: list[tuple[int, n.Expr]] = []
+    outs: list[tuple[int, n.Expr, t.Type | None]] = []
     if info.outputs:
         std = _std_outputs(fn)
         for i, pname in enumerate(std):
             tgt = {k.upper(): v for k, v in info.outputs.items()}.get(pname.upper())
             if tgt is not None:
-                outs.append((i, tgt))
+                outs.append((i, tgt, output_type(info, pname)))
     return code, outs
 
 
@@ -265,11 +267,22 @@ def store_stmts(ctx: Ctx, target: n.Expr, code: str) -> list[str]:
     raise CodegenError(f"cannot assign to {type(target).__name__}", target.span)
 
 
-def fit_target(ctx: Ctx, code: str, target: n.Expr) -> str:
+def fit_target(ctx: Ctx, code: str, target: n.Expr, src: t.Type | None = None) -> str:
     """``code`` made fit for storing into the expression ``target`` (an ``=>`` output or an
-    in-out copied back): truncated to a shorter STRING, checked against a subrange."""
+    in-out copied back): widened from the output's type ``src`` when semantics recorded
+    ``coerce[id(target)]`` (an INT output into a REAL target becomes a float), truncated to a
+    shorter STRING, checked against a subrange."""
+    wide = ctx.prog.coerce.get(id(target))
+    if wide is not None and src is not None:
+        code = ex.widen(ctx, code, src, wide, target)
     ty = ctx.prog.expr_type.get(id(target))
     return code if ty is None else convert_for_store(ctx, code, ty, target)
+
+
+def output_type(info: m.CallInfo, pname: str) -> t.Type | None:
+    """The concrete type of output ``pname`` in the call's chosen signature."""
+    up = pname.upper()
+    return next((ty for p, ty in info.overload.params if p.upper() == up), None)
 
 
 def convert_for_store(ctx: Ctx, code: str, target_type: t.Type, node: n.Node) -> str:
@@ -312,7 +325,8 @@ def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
                 src = f"{inst}.{v.key}"
                 if v.key in negated:
                     src = f"(not {src})"
-                lines += store_stmts(ctx, outs[v.key], fit_target(ctx, src, outs[v.key]))
+                lines += store_stmts(ctx, outs[v.key],
+                                     fit_target(ctx, src, outs[v.key], v.type))
         for v in target.in_outs():
             if v.key in bound and values.is_scalar(v.type):
                 lines += store_stmts(ctx, bound[v.key],
@@ -327,5 +341,5 @@ def fb_call_stmts(ctx: Ctx, stmt: n.CallStmt) -> list[str]:
         src = f"{inst}.{pname.upper()}"
         if pname.upper() in negated:
             src = f"(not {src})"
-        lines += store_stmts(ctx, tgt, fit_target(ctx, src, tgt))
+        lines += store_stmts(ctx, tgt, fit_target(ctx, src, tgt, output_type(info, pname)))
     return lines
