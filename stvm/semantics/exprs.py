@@ -55,7 +55,9 @@ class Scope:
 
     Lookup order: the POU's variables, the FUNCTION's result, the chart's steps, actions and
     ``extra`` (a transition's own name), top-level globals, then unqualified enum values.
-    Configuration globals are visible only through VAR_EXTERNAL, as the standard requires.
+    Inside POUs configuration globals are visible only through VAR_EXTERNAL, as the standard
+    requires. With no POU (a configuration's task initialisers and program arguments),
+    ``extra`` holds the globals of that configuration and resource, looked up first.
     """
 
     __slots__ = ("r", "pou", "extra", "loop_vars")
@@ -85,6 +87,8 @@ class Scope:
                 a = pou.sfc.actions.get(key)
                 if a is not None:
                     return a
+        elif key in self.extra:
+            return self.extra[key]
         g = self.r.tables.top_globals.get(key)
         if g is not None:
             return g
@@ -99,6 +103,8 @@ class Scope:
             out += [v.name for v in self.pou.variables.values()]
             if self.pou.sfc is not None:
                 out += [s.name for s in self.pou.sfc.steps.values()]
+        else:
+            out += [s.name for s in self.extra.values() if isinstance(s, VarSymbol)]
         out += [v.name for v in self.r.tables.top_globals.values()]
         out += [ev[0].name for ev in self.r.enum_values.values()]
         return out

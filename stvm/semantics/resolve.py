@@ -341,10 +341,12 @@ class Resolver(ExprMixin, LiteralMixin, AccessMixin, OperatorMixin, CallMixin, S
         for cfg in self.tables.configurations:
             self.prog.configurations.append(cfg)
             for res in cfg.resources:
+                # the configuration's and this resource's globals, the resource's innermost
+                scope = Scope(self, None, {**cfg.globals, **res.globals})
                 for task in res.tasks.values():
                     node = task.node
                     if node.interval is not None:
-                        self.use(node.interval, self.global_scope, t.TIME, "a task interval")
+                        self.use(node.interval, scope, t.TIME, "a task interval")
                         v = self.prog.constant.get(id(node.interval), NOT_CONSTANT)
                         if v is NOT_CONSTANT:
                             self.report(codes.NOT_CONSTANT, node.interval.span,
@@ -352,10 +354,13 @@ class Resolver(ExprMixin, LiteralMixin, AccessMixin, OperatorMixin, CallMixin, S
                         else:
                             task.interval_ns = int(v)
                     if node.priority is not None:
+                        saved = getattr(self, "_decl_scope", None)
+                        self._decl_scope = scope
                         p = self.const_int(node.priority, "a task priority")
+                        self._decl_scope = saved
                         task.priority = p if p is not None else 0
                     if node.single is not None:
-                        self.condition(node.single, self.global_scope)
+                        self.condition(node.single, scope)
                         task.single = node.single
                 for inst in res.programs:
                     pou = self.tables.pous.get(inst.type_name)

@@ -51,6 +51,31 @@ def test_single_task_when_trigger_rises_then_runs_once_per_rising_edge():
     assert plc.tick_ns == 10_000_000
 
 
+_SINGLE_CONFIG_GLOBAL = """
+CONFIGURATION C
+VAR_GLOBAL trig : BOOL; END_VAR
+RESOURCE R ON PLC
+TASK ev (SINGLE := trig, PRIORITY := 1);
+PROGRAM pe WITH ev : Ev;
+END_RESOURCE
+END_CONFIGURATION
+PROGRAM Ev
+VAR runs : INT; END_VAR
+runs := runs + 1;
+END_PROGRAM
+"""
+
+
+def test_single_task_when_trigger_is_a_configuration_global_then_runs_on_its_rising_edges():
+    plc = start_st(_SINGLE_CONFIG_GLOBAL)
+    runs = []
+    for level in [False, True, True, False, True, False, False, True]:
+        plc["trig"] = level
+        plc.scan()
+        runs.append(plc["pe.runs"])
+    assert runs == [0, 1, 1, 1, 2, 2, 2, 3]
+
+
 _RETAIN = """
 TYPE Pt : STRUCT x : INT; y : REAL; tag : STRING[4]; END_STRUCT; END_TYPE
 FUNCTION_BLOCK Acc
