@@ -34,3 +34,9 @@ def test_readme_when_running_the_python_example_then_it_works(monkeypatch) -> No
     assert plc.memory["%MF130"] == 42.0
     plc.scan(n=3)
     assert len(trace) == 3 and list(trace["%MW0"]) == [1, 1, 1]  # STATE0's bit in %MW0
+
+
+def test_readme_when_reading_the_hmi_table_then_it_matches_the_controller_docs() -> None:
+    controller = (ROOT / "docs" / "controller.md").read_text(encoding="utf-8")
+    table = re.search(r"## HMI fields \(for the README\)\n(.*?)\n## ", controller, re.S).group(1)
+    assert table.strip() in README
