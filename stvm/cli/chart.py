@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     from stvm.chart import RenderError, TraceError, active_at, charts_in, graph_of, render
     from stvm.cli import EXIT_OK, EXIT_USAGE, EXIT_USER_ERROR
     from stvm.diagnostics.diagnostic import has_errors
-    from stvm.diagnostics.render import render_text
+    from stvm.diagnostics.render import render_text, text_lines
     from stvm.syntax import parse_file
 
     found: dict[str, tuple[str, object]] = {}
@@ -47,10 +47,7 @@ def run(args: argparse.Namespace) -> int:
             return EXIT_USAGE
         result = parse_file(path)
         if has_errors(result.diagnostics) or result.unit is None:
-            lines = Path(path).read_text(encoding="utf-8", errors="replace").splitlines()
-
-            def line_of(_file: str, line: int, lines: list[str] = lines) -> str:
-                return lines[line - 1] if 0 < line <= len(lines) else ""
+            line_of = text_lines(result.text)
             for d in result.diagnostics:
                 print(render_text(d, line_of), file=sys.stderr)
             return EXIT_USER_ERROR

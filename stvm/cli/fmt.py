@@ -30,7 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from stvm.diagnostics.render import render_text
+    from stvm.diagnostics.render import render_text, text_lines
     from stvm.syntax.parser import read_source
     from stvm.syntax.printer import format_source
 
@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
             continue
         if formatted is None:
             for d in diags:
-                print(render_text(d, _line_source(text)), file=sys.stderr)
+                print(render_text(d, text_lines(text)), file=sys.stderr)
             status = EXIT_USER_ERROR
             continue
         if args.check:
@@ -68,10 +68,6 @@ def run(args: argparse.Namespace) -> int:
             sys.stdout.write(formatted)
     return status
 
-
-def _line_source(text: str):  # noqa: ANN202 - a render.LineSource
-    lines = text.split("\n")
-    return lambda _file, n: lines[n - 1] if 0 < n <= len(lines) else ""
 
 
 def _encode(text: str, latin1: bool) -> bytes:

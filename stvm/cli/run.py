@@ -72,7 +72,7 @@ def formatter(ty: Any) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     from stvm.cli import EXIT_OK, EXIT_USAGE, EXIT_USER_ERROR
-    from stvm.diagnostics.render import render_all_text
+    from stvm.diagnostics.render import file_lines, render_all_text
     from stvm.project import CompileError, load
     from stvm.runtime.access import PathError
     from stvm.runtime.duration import parse_duration
@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         project = load(args.paths, profile=args.profile)
     except CompileError as exc:
-        print(render_all_text([d for d in exc.diagnostics], _line_source()), file=sys.stderr)
+        print(render_all_text([d for d in exc.diagnostics], file_lines()), file=sys.stderr)
         return EXIT_USER_ERROR
     if args.emit_python:
         sys.stdout.write(project.python_source())
@@ -137,19 +137,3 @@ def _flush(out: Any, trace: Any, printed: int, fmts: list[Any]) -> int:
         cells = [f(v) for f, v in zip(fmts, vals, strict=True)]
         out.write("\t".join([str(scan), f"{t_ns / 1e6:g}", *cells]) + "\n")
     return printed + len(rows)
-
-
-def _line_source() -> Any:
-    cache: dict[str, list[str]] = {}
-
-    def line_of(path: str, line: int) -> str:
-        if path not in cache:
-            try:
-                with open(path, encoding="utf-8", errors="replace") as fh:
-                    cache[path] = fh.read().splitlines()
-            except OSError:
-                cache[path] = []
-        lines = cache[path]
-        return lines[line - 1] if 0 < line <= len(lines) else ""
-
-    return line_of

@@ -74,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_USAGE
 
     import stvm.project as project_mod
-    from stvm.diagnostics.render import render_text
+    from stvm.diagnostics.render import file_lines, render_text
     from stvm.modbus.host import ScanHost
     from stvm.modbus.plc_target import PlantHook, PlcTarget
     from stvm.modbus.register_map import RegisterMap, load_write_protection
@@ -83,8 +83,9 @@ def run(args: argparse.Namespace) -> int:
     try:
         project = project_mod.load(args.paths, profile=args.profile)
     except project_mod.CompileError as exc:
+        line_of = file_lines()
         for d in exc.diagnostics:
-            print(render_text(d), file=sys.stderr)
+            print(render_text(d, line_of), file=sys.stderr)
         return EXIT_USER_ERROR
     plc = project.start()
     hooks = []

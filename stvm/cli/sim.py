@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import Any
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -50,7 +49,7 @@ def parse_point(text: str) -> tuple[float, float, float]:
 
 def run(args: argparse.Namespace) -> int:
     from stvm.cli import EXIT_OK, EXIT_USAGE, EXIT_USER_ERROR
-    from stvm.diagnostics.render import render_all_text
+    from stvm.diagnostics.render import file_lines, render_all_text
     from stvm.project import CompileError
     from stvm.runtime.duration import parse_duration
     from stvm.runtime.faults import PlcFault
@@ -80,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         project = load_controller(sources)
     except CompileError as exc:
-        print(render_all_text(list(exc.diagnostics), _line_source()), file=sys.stderr)
+        print(render_all_text(list(exc.diagnostics), file_lines()), file=sys.stderr)
         return EXIT_USER_ERROR
     setup = SimSetup(sources=sources, level=args.plant, until_s=until_s, seed=args.seed,
                      plant_config=plant_config, binding=binding, **points)
@@ -109,19 +108,3 @@ def run(args: argparse.Namespace) -> int:
         print(f"stvm sim: {exc}", file=sys.stderr)
         return EXIT_USAGE
     return EXIT_OK if summary.completed else EXIT_USER_ERROR
-
-
-def _line_source() -> Any:
-    cache: dict[str, list[str]] = {}
-
-    def line_of(path: str, line: int) -> str:
-        if path not in cache:
-            try:
-                with open(path, encoding="utf-8", errors="replace") as fh:
-                    cache[path] = fh.read().splitlines()
-            except OSError:
-                cache[path] = []
-        lines = cache[path]
-        return lines[line - 1] if 0 < line <= len(lines) else ""
-
-    return line_of

@@ -18,6 +18,29 @@ from stvm.diagnostics.diagnostic import Diagnostic
 LineSource = Callable[[str, int], str]
 
 
+def text_lines(text: str) -> LineSource:
+    """A line source over one text already read (any file name maps to it)."""
+    lines = text.split("\n")
+    return lambda _file, n: lines[n - 1] if 0 < n <= len(lines) else ""
+
+
+def file_lines() -> LineSource:
+    """A line source that reads each named file once, when a diagnostic first needs it."""
+    cache: dict[str, list[str]] = {}
+
+    def line_of(path: str, line: int) -> str:
+        if path not in cache:
+            try:
+                with open(path, encoding="utf-8", errors="replace") as fh:
+                    cache[path] = fh.read().splitlines()
+            except OSError:
+                cache[path] = []
+        lines = cache[path]
+        return lines[line - 1] if 0 < line <= len(lines) else ""
+
+    return line_of
+
+
 def _printable(text: str) -> str:
     """Replace control characters one for one, so a garbage line cannot drive the terminal and
     the caret stays under its column."""
