@@ -301,6 +301,11 @@ class ProgramInstance:
     node: n.ProgramConfig
     task: TaskInfo | None = None
     pou: PouInfo | None = None
+    #: the connections ``(in := value, out => target)``, keyed by the parameter's upper-case
+    #: key, in the order written; ``negated``: outputs bound with ``NOT out => target``
+    inputs: dict[str, n.Expr] = field(default_factory=dict)
+    outputs: dict[str, n.Expr] = field(default_factory=dict)
+    negated: frozenset[str] = frozenset()
 
 
 @dataclass(eq=False, slots=True)

@@ -32,6 +32,7 @@ from stvm.semantics.model import (
     CheckedProgram,
     EnumValueSymbol,
     PouInfo,
+    ProgramInstance,
     VarSymbol,
 )
 from stvm.semantics.operators import OperatorMixin
@@ -381,6 +382,30 @@ class Resolver(ExprMixin, LiteralMixin, AccessMixin, OperatorMixin, CallMixin, S
                                         f" '{inst.node.task}'",
                                         hint=did_you_mean(inst.node.task, res.tasks))
                         inst.task = task
+                    if inst.node.args:
+                        self.program_args(inst, scope)
+
+    def program_args(self, inst: ProgramInstance, scope: Scope) -> None:
+        """Check ``PROGRAM p WITH t : Main (in := value, out => target)``: each argument names
+        a VAR_INPUT (``:=``) or a VAR_OUTPUT (``=>``) of the program type, once; values and
+        targets are seen in the task initialisers' scope and follow the widening rules."""
+        pou = inst.pou
+        if pou is None:  # unknown program type, already reported
+            self._visit_args(inst.node.args, scope)
+            return
+        named = {v.key: v.name for v in pou.inputs()}
+        outnames = {v.key: v.name for v in pou.outputs()}
+        bound, outs, negated, _ = self._split(scope, inst.node.args, [], False, named,
+                                              outnames)
+        by_name = {v.name: v for v in pou.variables.values()}
+        for pname, arg in bound.items():
+            self.use(arg, scope, self.var_type(by_name[pname]), f"parameter '{pname}'")
+            inst.inputs[by_name[pname].key] = arg
+        for pname, target in outs.items():
+            self._bind_output(target, self.var_type(by_name[pname]), scope, pname,
+                              pname in negated)
+            inst.outputs[by_name[pname].key] = target
+        inst.negated = frozenset(by_name[p].key for p in negated)
 
 
 def resolve(tables: Tables, units: list[n.CompilationUnit], options: AnalysisOptions,

@@ -10,7 +10,8 @@
     FOR i := 1 TO 10 DO i := 0; END_FOR;      (* S4006 *)
     %IX0.0 := TRUE;          (* an input or %K constant: S4021 *)
 
-A write is an assignment's target, an output binding (``q => x``) or a VAR_IN_OUT argument.
+A write is an assignment's target, an output binding (``q => x``, also a program
+configuration's ``PROGRAM p WITH t : Main (q => x)``) or a VAR_IN_OUT argument.
 """
 
 from __future__ import annotations
@@ -137,3 +138,10 @@ def check(ctx: RuleContext) -> None:
                 _walk(ctx, pou, action.body, [], scan)
             for tr in pou.sfc.node.transitions:
                 _walk(ctx, pou, tr.body, [], scan)
+    # program-configuration outputs (PROGRAM p WITH t : Main (out => target))
+    for cfg in ctx.program.configurations:
+        for res in cfg.resources:
+            for inst in res.programs:
+                if inst.pou is not None:
+                    for target in inst.outputs.values():
+                        _check_write(ctx, inst.pou, target, [])
