@@ -116,13 +116,14 @@ class Plc:
         self.instances: dict[str, Any] = {}
         self.instance_pous: dict[str, Any] = {}
         self.tasks: list[Task] = []
+        #: id(instance) -> its configuration entry, for instances with arguments
+        self._connected: dict[int, Any] = {}
+        self._runners: dict[tuple[int, frozenset[str]], Any] = {}
         self._make_tasks()
         self._accessors.clear()
         self.tick_ns = tick_of(self.tasks, self.cycle_ns)
         self._order = run_order(self.tasks)
-        #: what one tick runs: (task, interval or None for an event task, bound bodies)
-        self._plan = [(task, task.interval_ns, tuple(inst._body for _, inst in task.programs))
-                      for task in self._order]
+        self._make_plan({})
         sw = self.memory.swords
         self._sw = sw if len(sw) > 32 else None
 
@@ -160,6 +161,8 @@ class Plc:
                     inst = ns[f"P_{pou.key}"]()
                     self.instances[pi.name.upper()] = inst
                     self.instance_pous[pi.name.upper()] = pou
+                    if pi.inputs or pi.outputs:
+                        self._connected[id(inst)] = (pi, pou)
                     if pi.task is not None:
                         task = by_name[pi.task.name.upper()]
                     else:
@@ -187,6 +190,36 @@ class Plc:
                     v.initial, (bool, int, float)):
                 continue
             access.Accessor(v.key, v.type, address=a, memory=self.memory).set(v.initial)
+
+    def _make_plan(self, held: dict[int, frozenset[str]]) -> None:
+        #: what one tick runs: (task, interval or None for an event task, bound bodies)
+        self._plan = [(task, task.interval_ns,
+                       tuple(self._runner(inst, held.get(id(inst), frozenset()))
+                             for _, inst in task.programs))
+                      for task in self._order]
+
+    def _runner(self, inst: Any, held: frozenset[str]) -> Any:
+        """What runs ``inst`` in its task: its ``_body``, or, for an instance with
+        program-configuration arguments, a function copying the inputs in, running the body
+        and storing the outputs (``stvm.codegen.connections``)."""
+        entry = self._connected.get(id(inst))
+        if entry is None:
+            return inst._body
+        key = (id(inst), held)
+        run = self._runners.get(key)
+        if run is None:
+            from stvm.codegen.connections import connection_unit
+
+            pi, pou = entry
+            bindings = dict(self.generated.bindings)
+            unit = connection_unit(self.project.program, pi, pou, bindings, held)
+            for k, v in bindings.items():
+                self.ns.setdefault(k, v)
+            local: dict[str, Any] = {}
+            exec(unit.code, self.ns, local)  # noqa: S102 - our own generated code
+            self._linemaps[unit.filename] = unit.linemap
+            run = self._runners[key] = local["_connect"](inst)
+        return run
 
     def _single_trigger(self, ti: Any) -> Any:
         from stvm.codegen import expr as ex
@@ -252,8 +285,7 @@ class Plc:
             base = getattr(type(inst), "_stvm_base", type(inst))
             inst.__class__ = self._variant(base, frozenset(keys))
             self._held[key] = inst
-        self._plan = [(task, task.interval_ns, tuple(inst._body for _, inst in task.programs))
-                      for task in self._order]
+        self._make_plan({key: frozenset(keys) for key, (_, keys) in wanted.items()})
 
     def _variant(self, base: type, held: frozenset[str]) -> type:
         cached = self._variants.get((base, held))
