@@ -142,6 +142,8 @@ CONFIGURATION Manipulator
         TARGET_REFUSED : BOOL;
         STABLE2, STABLE3 : BOOL;        (* the joint's reading moved at most 1 degree in a scan *)
         SETTLE1, SETTLE2, SETTLE3 : BOOL;   (* the joint had MAX_TRIES direction decisions *)
+        LEAD3 : BOOL;                   (* joint 3's valve is held closed for the rest of its move step *)
+        LEAD3_DONE : BOOL;              (* ... and the joint has stopped on its setpoint (or SETTLE3): the step ends *)
     END_VAR
     RESOURCE Twido ON PLC
         TASK Periodic (INTERVAL := T#150ms, PRIORITY := 1);

@@ -25,12 +25,17 @@ PROGRAM Drive
         ST1, ST2, ST3, ST4, ST5, ST6, ST8, ST9, ST10, ST11, ST12, ST13 : BOOL;
         ST15, ST16, ST17, ST18, ST19, ST20 : BOOL;
         SETTLE1, SETTLE2, SETTLE3 : BOOL;
+        Z_ACT3 : REAL;
+        LEAD3, LEAD3_DONE : BOOL;
         PH_CHECK, PH_PICK, PH_PLACE, PH_REST, PH_MOVE : BOOL;
         GRIP_CMD, FAULT_ACTIVE, CHECK_OK, CHECK_DONE, TARGET_OK, TARGET_REFUSED : BOOL;
     END_VAR
     VAR CONSTANT
         STALL_TIME : TIME := T#10s;
         MAX_TRIES : INT := 3;           (* direction decisions before passing counts as done *)
+        LEAD_K : REAL := 0.67;          (* joint 3 lead, in scans of the measured speed *)
+        LEAD_MAX : REAL := 1.6;         (* the lead closes only this close to the setpoint *)
+        STILL_DEG : REAL := 0.2;        (* joint 3 stopped: its reading moved less in a scan *)
     END_VAR
     VAR
         ik : InverseKinematics;
@@ -46,6 +51,8 @@ PROGRAM Drive
         last4, last11, last18 : BOOL;
         ran1, ran2, ran3 : BOOL;        (* the PID ran enabled in the previous scan *)
         pids_reset : BOOL;              (* every PID has had its first (disabled) call *)
+        last_z3 : REAL;                 (* joint 3's reading in the previous scan *)
+        v3 : REAL;                      (* joint 3's motion over the last scan, degrees *)
     END_VAR
 
     (* a new command clears a latched fault *)
@@ -138,7 +145,28 @@ PROGRAM Drive
     (* valves: a move step opens only while its joint's integer error is not zero *)
     open1 := (ST5 AND Z1_ACT < Z1_DIS) OR (ST6 AND Z1_ACT > Z1_DIS);
     open2 := (ST12 AND Z2_ACT < Z2_DIS) OR (ST13 AND Z2_ACT > Z2_DIS);
-    open3 := (ST19 AND Z3_ACT < Z3_DIS) OR (ST20 AND Z3_ACT > Z3_DIS);
+    (* joint 3 lead (not in the seed): joint 3 moves 2-5 degrees per scan even at its PID's
+       lower limit, so the reading often jumps over the 1-degree band of its integer setpoint.
+       Within LEAD_MAX of the (REAL) setpoint, the valve closes in the scan where the reading
+       moved on by LEAD_K scans of the speed measured over the last scan reaches the setpoint
+       (the nearer of "close now" and "close next scan", counting the coast of about 0.17 scan
+       after the valve closes), and stays closed (LEAD3). Once the joint is still: on its
+       integer setpoint, or after MAX_TRIES decisions, the move step ends (LEAD3_DONE);
+       otherwise the hold is released and the seed's loop goes on (open again, or re-decide
+       after an overshoot). *)
+    v3 := Z_ACT3 - last_z3;
+    last_z3 := Z_ACT3;
+    IF NOT (ST19 OR ST20) THEN
+        LEAD3 := FALSE;
+    ELSIF ran3 AND ABS(Z_DIS3 - Z_ACT3) <= LEAD_MAX
+            AND ((ST19 AND Z_ACT3 + LEAD_K * v3 >= Z_DIS3)
+                 OR (ST20 AND Z_ACT3 + LEAD_K * v3 <= Z_DIS3)) THEN
+        LEAD3 := TRUE;
+    ELSIF LEAD3 AND ABS(v3) < STILL_DEG AND Z3_ACT <> Z3_DIS AND NOT SETTLE3 THEN
+        LEAD3 := FALSE;                 (* stopped off the setpoint: the seed's loop goes on *)
+    END_IF;
+    LEAD3_DONE := LEAD3 AND ABS(v3) < STILL_DEG AND (Z3_ACT = Z3_DIS OR SETTLE3);
+    open3 := ((ST19 AND Z3_ACT < Z3_DIS) OR (ST20 AND Z3_ACT > Z3_DIS)) AND NOT LEAD3;
     DCV_J1_CCW := open1 AND ST5;
     DCV_J1_CW := open1 AND ST6;
     DCV_J2_CCW := open2 AND ST12;

@@ -5,7 +5,9 @@
    the direction after an overshoot (the seed declared these arcs, T5_4 .. T20_18, but left them
    unused; here they are used). After MAX_TRIES direction decisions for one joint (SETTLEj, set
    by Drive) a move step also ends when the joint passes its setpoint, so a joint too fast to be
-   caught on the integer equality settles within a degree or two instead of hunting.
+   caught on the integer equality settles within a degree or two instead of hunting. Joint 3's
+   move steps also end on LEAD3_DONE: Drive's lead closed the valve ahead of the setpoint and the
+   joint stopped on it (or, after MAX_TRIES decisions, anywhere; see drive.st).
    STATE21 returns to STATE0.
 
    STOP (or a latched fault) is the transition Tk_0 from every step to STATE0; the seed declared
@@ -218,7 +220,7 @@ PROGRAM GraphGuards
         ST0, ST1, ST2, ST3, ST4, ST5, ST6, ST7, ST8, ST9, ST10 : BOOL;
         ST11, ST12, ST13, ST14, ST15, ST16, ST17, ST18, ST19, ST20, ST21 : BOOL;
         MOVE_REQ, ABORT, TARGET_OK, STABLE2, STABLE3 : BOOL;
-        SETTLE1, SETTLE2, SETTLE3 : BOOL;
+        SETTLE1, SETTLE2, SETTLE3, LEAD3_DONE : BOOL;
         Z1_ACT, Z1_DIS, Z2_ACT, Z2_DIS, Z3_ACT, Z3_DIS : INT;
         ANGLE1_REACHED, ANGLE2_REACHED : BOOL;
         T0_1, T1_0, T1_2, T2_3, T3_4, T4_5, T4_6, T5_7, T5_4, T6_7, T6_4, T7_8, T8_9, T9_10,
@@ -304,12 +306,12 @@ PROGRAM GraphGuards
         T18_20 := Z3_DIS < Z3_ACT AND NOT ABORT;
         T18_0 := ABORT;
     ELSIF ST19 THEN
-        T19_21 := (Z3_ACT = Z3_DIS OR (SETTLE3 AND Z3_ACT > Z3_DIS)) AND NOT ABORT;
-        T19_18 := Z3_ACT > Z3_DIS AND NOT SETTLE3 AND NOT ABORT;
+        T19_21 := (Z3_ACT = Z3_DIS OR LEAD3_DONE OR (SETTLE3 AND Z3_ACT > Z3_DIS)) AND NOT ABORT;
+        T19_18 := Z3_ACT > Z3_DIS AND NOT LEAD3_DONE AND NOT SETTLE3 AND NOT ABORT;
         T19_0 := ABORT;
     ELSIF ST20 THEN
-        T20_21 := (Z3_ACT = Z3_DIS OR (SETTLE3 AND Z3_ACT < Z3_DIS)) AND NOT ABORT;
-        T20_18 := Z3_ACT < Z3_DIS AND NOT SETTLE3 AND NOT ABORT;
+        T20_21 := (Z3_ACT = Z3_DIS OR LEAD3_DONE OR (SETTLE3 AND Z3_ACT < Z3_DIS)) AND NOT ABORT;
+        T20_18 := Z3_ACT < Z3_DIS AND NOT LEAD3_DONE AND NOT SETTLE3 AND NOT ABORT;
         T20_0 := ABORT;
     ELSIF ST21 THEN
         T21_0 := TRUE;

@@ -133,6 +133,7 @@ def test_sim_when_same_seed_twice_then_identical_traces(project):
 SETTLE_TOLERANCE = 2   # PLC integer degrees: after MAX_TRIES decisions a move ends on passing
 POSE_WIDE = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-122.0, -75.0))
 POSE_SEED = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-122.0, -100.0))
+POSE_CROSS = st.tuples(st.floats(-50.0, 100.0), st.floats(-30.0, 35.0), st.floats(-114.0, -110.0))
 PROPERTY = settings(max_examples=40, deadline=timedelta(seconds=20),
                     suppress_health_check=[HealthCheck.function_scoped_fixture])
 
@@ -180,15 +181,29 @@ def test_cycle_when_random_pair_with_theta3_minus100_to_minus122_then_true_angle
     """Domain: as above but theta3 in [-122, -100] degrees (theta1 in [-50, 100], theta2 in
     [-30, 35]), where the PLC's joint-3 line (the listing's, |-10.564 v - 30.77|) is within
     1.2 degrees of the plant's chapter-5 line. Claim: at each arrival the true joint 1 and 2
-    angles are within 2 degrees of the reference IK, and joint 3 within 5 degrees: joint 3 runs
-    about 3 degrees per scan even at its PID's lower limit, so a move often ends through the
-    settle rule, up to 2 integer degrees past its setpoint, plus the calibration offset and
-    the rounding (the worst seen over 1500 random arrivals was 4.0 degrees; docs/controller.md,
-    Known limitations)."""
+    angles are within 2 degrees of the reference IK, and joint 3 within 3 degrees. Joint 3 runs
+    2-5 degrees per scan even at its PID's lower limit; Drive's lead (docs/controller.md, The
+    state graph) stops it within about 1.2 PLC degrees of its setpoint, short fast moves within
+    about 1.7, and the calibration offset adds up to 1.2 near -100 (worst seen over 4500 random
+    arrivals: 2.87, at theta3 -100.4; 4.29 before the lead)."""
     _, s = _random_cycle(project, q_pick, q_place)
     for a in s.arrivals:
         e1, e2, e3 = (abs(e) for e in a.joint_error_deg)
-        assert e1 < 2.0 and e2 < 2.0 and e3 < 5.0, a
+        assert e1 < 2.0 and e2 < 2.0 and e3 < 3.0, a
+
+
+@PROPERTY
+@given(POSE_CROSS, POSE_CROSS)
+def test_cycle_when_random_pair_with_theta3_minus110_to_minus114_then_every_joint_within_2_deg(
+        project, q_pick, q_place):
+    """Domain: as above but theta3 in [-114, -110] degrees, around -112.5 where the PLC's
+    joint-3 line crosses the plant's (the offset is at most 0.25 degree there). Claim: at each
+    arrival, the rest point's included, every true joint angle is within 2 degrees of the
+    reference IK (worst joint 3 seen: 1.71 over 1000 random cycles drawn with theta3 in
+    [-116, -110]; 2.04 at -115.6, outside this domain)."""
+    _, s = _random_cycle(project, q_pick, q_place)
+    for a in s.arrivals:
+        assert max(abs(e) for e in a.joint_error_deg) < 2.0, a
 
 
 def test_trace_when_recorded_then_tool_columns_are_the_plant_forward_kinematics(cycle):
