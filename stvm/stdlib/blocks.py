@@ -40,8 +40,8 @@ from stvm.stdlib.values import int_range
 
 
 # ---------------------------------------------------------------------------- timers
-class TON:
-    """On-delay timer."""
+class _Timer:
+    """The interface and state the three IEC timers share."""
 
     __slots__ = ("IN", "PT", "Q", "ET", "_running", "_start")
     IEC_INPUTS: ClassVar = ("IN", "PT")
@@ -54,6 +54,12 @@ class TON:
         self.ET = 0
         self._running = False
         self._start = 0
+
+
+class TON(_Timer):
+    """On-delay timer."""
+
+    __slots__ = ()
 
     def execute(self, now_ns: int) -> None:
         if self.IN:
@@ -74,20 +80,10 @@ class TON:
             self.ET = 0
 
 
-class TOF:
+class TOF(_Timer):
     """Off-delay timer."""
 
-    __slots__ = ("IN", "PT", "Q", "ET", "_running", "_start")
-    IEC_INPUTS: ClassVar = ("IN", "PT")
-    IEC_OUTPUTS: ClassVar = ("Q", "ET")
-
-    def __init__(self) -> None:
-        self.IN = False
-        self.PT = 0
-        self.Q = False
-        self.ET = 0
-        self._running = False
-        self._start = 0
+    __slots__ = ()
 
     def execute(self, now_ns: int) -> None:
         if self.IN:
@@ -108,20 +104,13 @@ class TOF:
                 self.ET = et
 
 
-class TP:
+class TP(_Timer):
     """Pulse timer."""
 
-    __slots__ = ("IN", "PT", "Q", "ET", "_running", "_start", "_prev")
-    IEC_INPUTS: ClassVar = ("IN", "PT")
-    IEC_OUTPUTS: ClassVar = ("Q", "ET")
+    __slots__ = ("_prev",)
 
     def __init__(self) -> None:
-        self.IN = False
-        self.PT = 0
-        self.Q = False
-        self.ET = 0
-        self._running = False
-        self._start = 0
+        super().__init__()
         self._prev = False
 
     def execute(self, now_ns: int) -> None:
