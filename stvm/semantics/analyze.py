@@ -17,7 +17,7 @@ import traceback
 from collections.abc import Callable
 
 from stvm.diagnostics import codes
-from stvm.diagnostics.diagnostic import Diagnostic, has_errors
+from stvm.diagnostics.diagnostic import Diagnostic, has_errors, unique
 from stvm.semantics import resolve as resolve_pass
 from stvm.semantics import symbols
 from stvm.semantics.model import Analysis, AnalysisOptions
@@ -97,17 +97,7 @@ def analyze(units: list[n.CompilationUnit],
             rule(ctx)
         except Exception as exc:  # noqa: BLE001
             _internal(diags, rule.__module__.rsplit(".", 1)[-1], exc)
-    diags = _dedupe(diags)
+    diags = unique(diags)
     diags.sort(key=Diagnostic.sort_key)
     return Analysis(diags, None if has_errors(diags) else program)
 
-
-def _dedupe(diags: list[Diagnostic]) -> list[Diagnostic]:
-    seen: set[tuple] = set()
-    out = []
-    for d in diags:
-        key = (d.code.code, d.span.file, d.span.line, d.span.col, d.message)
-        if key not in seen:
-            seen.add(key)
-            out.append(d)
-    return out

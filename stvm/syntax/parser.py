@@ -35,6 +35,7 @@ from stvm.diagnostics.codes import (
     SYNTAX_UNTERMINATED_COMMENT,
     SYNTAX_UNTERMINATED_STRING,
 )
+from stvm.diagnostics.diagnostic import unique
 from stvm.source import Span, decode_source
 from stvm.syntax import nodes
 from stvm.syntax.build import Builder
@@ -181,13 +182,7 @@ def parse(text: str, path: str = "<string>") -> ParseResult:
 
 
 def _unique_sorted(diagnostics: list[Diagnostic]) -> list[Diagnostic]:
-    seen: set[tuple] = set()
-    out = []
-    for d in diagnostics:
-        key = (d.code.code, d.span.start, d.span.line, d.span.col, d.message)
-        if key not in seen:
-            seen.add(key)
-            out.append(d)
+    out = unique(diagnostics)
     out.sort(key=lambda d: (d.span.line, d.span.col))
     return out
 
