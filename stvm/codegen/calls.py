@@ -59,20 +59,19 @@ def call_with_info(ctx: Ctx, info: m.CallInfo, e: n.Node) -> tuple[str, bool]:
     """A function call (user or standard) as an expression, outputs stored as side effects."""
     target = info.target
     if isinstance(target, m.PouInfo):
-        code, extra = _user_function_call(ctx, info, target, e)
-        if not extra:
-            return code, True
-        tmp = ctx.temp()
-        stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt, src))
-                  for i, tgt, src in extra]
-        return f"(({tmp} := {code}), {', '.join(stores)}, {tmp}[0])[-1]", True
-    code, outs = _std_function_call(ctx, info, target, e)
+        # a user function with outputs returns (result, out1, ...): the value is item 0
+        code, outs = _user_function_call(ctx, info, target, e)
+        value = "{tmp}[0]"
+    else:
+        # a standard function with outputs (SPLIT_*) returns only its outputs
+        code, outs = _std_function_call(ctx, info, target, e)
+        value = "None"
     if not outs:
         return code, True
     tmp = ctx.temp()
     stores = [store_expr(ctx, tgt, fit_target(ctx, f"{tmp}[{i}]", tgt, src))
               for i, tgt, src in outs]
-    return f"(({tmp} := {code}), {', '.join(stores)}, None)[-1]", True
+    return f"(({tmp} := {code}), {', '.join(stores)}, {value.format(tmp=tmp)})[-1]", True
 
 
 def _user_function_call(ctx: Ctx, info: m.CallInfo, pou: m.PouInfo, e: n.Node
